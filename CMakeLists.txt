@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.25)
+project(boundlod VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BOUNDLOD_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(BOUNDLOD_HEAVY_CHECKS "Run heavy validators after every mutation (tests turn this on)" OFF)
+option(BOUNDLOD_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(BOUNDLOD_BUILD_BENCH "Build the benchmarks" ON)
+option(BOUNDLOD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(fmt REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(meshoptimizer REQUIRED)
+
+# Compile options shared by every target of the project. -ffp-contract=off keeps results identical
+# across compilers and flags (no fused multiply-add), which the determinism tests and the proven
+# floating-point error bounds of the predicates (src/geom/predicates.h) rely on.
+add_library(boundlod_options INTERFACE)
+target_compile_options(boundlod_options INTERFACE -Wall -Wextra -Wshadow -ffp-contract=off)
+if(BOUNDLOD_WERROR)
+  target_compile_options(boundlod_options INTERFACE -Werror)
+endif()
+if(BOUNDLOD_SANITIZE)
+  target_compile_options(boundlod_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                    -fno-sanitize-recover=undefined)
+  target_link_options(boundlod_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(BOUNDLOD_HEAVY_CHECKS)
+  target_compile_definitions(boundlod_options INTERFACE BOUNDLOD_HEAVY_CHECKS=1)
+endif()
+
+add_library(boundlod STATIC)
+target_include_directories(boundlod PUBLIC include PRIVATE src)
+target_link_libraries(boundlod PUBLIC boundlod_options
+                      PRIVATE fmt::fmt TBB::tbb tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF
+                              nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
+# tinygltf's implementation needs stb_image from Debian's libstb-dev.
+target_include_directories(boundlod SYSTEM PRIVATE /usr/include/stb)
+
+# Each module lists its own sources explicitly (no globbing) in its CMakeLists.txt.
+add_subdirectory(src/geom)
+add_subdirectory(src/mesh)
+add_subdirectory(src/io)
+add_subdirectory(src/mapping)
+add_subdirectory(src/simplify)
+add_subdirectory(src/measure)
+add_subdirectory(src/lod)
+
+add_executable(boundlod_cli)
+set_target_properties(boundlod_cli PROPERTIES OUTPUT_NAME boundlod)
+target_include_directories(boundlod_cli PRIVATE src)
+target_link_libraries(boundlod_cli PRIVATE boundlod fmt::fmt CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json)
+add_subdirectory(src/cli)
+
+if(BOUNDLOD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BOUNDLOD_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

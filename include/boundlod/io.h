@@ -1,0 +1,33 @@
+// boundlod — reading and writing scenes.
+//
+// Every reader returns the same Scene (mesh.h). Formats are chosen by extension (case-insensitive):
+// .obj .ply .off .stl .gltf .glb. Malformed input throws InputError naming the file, the place and
+// the reason; nothing is read half-way silently. Writers write to a temporary file in the same
+// folder and rename it over the target, so a failure never leaves a half-written file.
+#pragma once
+
+#include <filesystem>
+
+#include "boundlod/mesh.h"
+
+namespace boundlod {
+
+struct ReadOptions {
+  // glTF: bake node transforms into positions (true) or keep them in Part::transform (false).
+  bool apply_transforms = true;
+  // Weld exactly equal positions within a part and drop unreferenced vertices.
+  bool weld = true;
+};
+
+Scene read_scene(const std::filesystem::path& file, const ReadOptions& options = {});
+
+struct WriteReport {
+  // Largest distance between a position and its float32 rounding as written (model units).
+  // Bounds that are reported for a written file must add this.
+  double max_rounding = 0;
+};
+
+// Writes .obj or .ply (binary little-endian) by extension; float32 positions.
+WriteReport write_scene(const std::filesystem::path& file, const Scene& scene);
+
+}  // namespace boundlod

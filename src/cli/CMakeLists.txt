@@ -1,0 +1,4 @@
+target_sources(boundlod_cli PRIVATE
+  main.cpp
+  cmd_demo.cpp
+)

@@ -1,0 +1,31 @@
+// boundlod — guaranteed-error levels of detail (Cohen, Manocha, Olano: "Successive Mappings").
+#include <fmt/core.h>
+
+#include <exception>
+
+#include "boundlod/error.h"
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"boundlod: levels of detail with guaranteed error bounds (successive mappings)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "boundlod 0.1.0");
+  boundlod::cli::Context ctx;
+  boundlod::cli::add_demo_command(app, ctx);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const boundlod::InputError& e) {
+    fmt::print(stderr, "boundlod: error: {}\n", e.what());
+    return 1;
+  } catch (const boundlod::UsageError& e) {
+    fmt::print(stderr, "boundlod: usage error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "boundlod: internal error: {}\n", e.what());
+    return 3;
+  }
+  return ctx.exit_code;
+}

@@ -1,0 +1,2 @@
+# geom/: vectors, boxes, tolerances, filtered predicates, small LPs. Knows about nothing else.
+target_sources(boundlod PRIVATE)

@@ -1,0 +1,2 @@
+# io/: see docs/design.md
+target_sources(boundlod PRIVATE)

@@ -1,0 +1,2 @@
+# lod/: see docs/design.md
+target_sources(boundlod PRIVATE)

@@ -1,0 +1,2 @@
+# mapping/: see docs/design.md
+target_sources(boundlod PRIVATE)

@@ -1,0 +1,2 @@
+# measure/: see docs/design.md
+target_sources(boundlod PRIVATE)

@@ -1,0 +1,4 @@
+# mesh/: the triangle mesh, connectivity for collapses, classification, generators.
+target_sources(boundlod PRIVATE
+  generate.cpp
+)

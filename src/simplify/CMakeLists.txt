@@ -1,0 +1,2 @@
+# simplify/: see docs/design.md
+target_sources(boundlod PRIVATE)
