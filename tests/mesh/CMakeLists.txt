@@ -1,1 +1,1 @@
-target_sources(boundlod_tests PRIVATE generate_test.cpp)
+target_sources(boundlod_tests PRIVATE connectivity_test.cpp generate_test.cpp)

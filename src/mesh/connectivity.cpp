@@ -1,0 +1,225 @@
+#include "mesh/connectivity.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace boundlod {
+namespace {
+
+uint64_t edge_key(uint32_t a, uint32_t b) { return (static_cast<uint64_t>(a) << 32) | b; }
+
+// Rotates cw from an outgoing half-edge of v until the border (or the start) so that vertex_he[v]
+// is the outgoing border half-edge when v is on a border.
+uint32_t rewind_to_border(const Connectivity& c, uint32_t h) {
+  uint32_t start = h;
+  while (c.twin[h] != kNone) {
+    h = next_he(c.twin[h]);
+    if (h == start) return start;
+  }
+  return h;
+}
+
+}  // namespace
+
+Connectivity build_connectivity(const std::vector<Tri>& triangles, size_t num_vertices) {
+  Connectivity c;
+  const size_t nh = triangles.size() * 3;
+  c.he_vertex.resize(nh);
+  c.twin.assign(nh, kNone);
+  c.vertex_he.assign(num_vertices, kNone);
+  c.tri_alive.assign(triangles.size(), 1);
+  c.alive_triangles = static_cast<uint32_t>(triangles.size());
+
+  std::unordered_map<uint64_t, uint32_t> directed;
+  directed.reserve(nh);
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    const Tri& tri = triangles[t];
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+      throw std::invalid_argument("triangle " + std::to_string(t) + " repeats a vertex");
+    for (int k = 0; k < 3; ++k) {
+      if (tri[k] >= num_vertices) throw std::invalid_argument("triangle " + std::to_string(t) + " index out of range");
+      auto h = static_cast<uint32_t>(3 * t + k);
+      c.he_vertex[h] = tri[k];
+      if (!directed.emplace(edge_key(tri[k], tri[(k + 1) % 3]), h).second)
+        throw std::invalid_argument("edge " + std::to_string(tri[k]) + "-" + std::to_string(tri[(k + 1) % 3]) +
+                                    " is non-manifold or inconsistently oriented (triangle " + std::to_string(t) + ")");
+    }
+  }
+  for (uint32_t h = 0; h < nh; ++h) {
+    auto it = directed.find(edge_key(c.target(h), c.origin(h)));
+    if (it != directed.end()) c.twin[h] = it->second;
+  }
+  for (uint32_t h = 0; h < nh; ++h)
+    if (c.vertex_he[c.origin(h)] == kNone || c.twin[h] == kNone) c.vertex_he[c.origin(h)] = h;
+  // A vertex is manifold iff the walk from its vertex_he visits all its outgoing half-edges.
+  std::vector<uint32_t> seen(num_vertices, 0), ring;
+  for (uint32_t h = 0; h < nh; ++h) ++seen[c.origin(h)];
+  for (uint32_t v = 0; v < num_vertices; ++v) {
+    if (c.vertex_he[v] == kNone) continue;
+    outgoing_halfedges(c, v, ring);
+    if (ring.size() != seen[v])
+      throw std::invalid_argument("vertex " + std::to_string(v) + " is non-manifold (" + std::to_string(seen[v]) +
+                                  " triangles in more than one fan)");
+  }
+  return c;
+}
+
+void outgoing_halfedges(const Connectivity& c, uint32_t v, std::vector<uint32_t>& out) {
+  out.clear();
+  uint32_t start = c.vertex_he[v];
+  if (start == kNone) return;
+  uint32_t h = start;
+  do {
+    out.push_back(h);
+    h = c.ccw_next(h);
+  } while (h != kNone && h != start);
+}
+
+int valence(const Connectivity& c, uint32_t v) {
+  int n = 0;
+  uint32_t start = c.vertex_he[v], h = start;
+  if (start == kNone) return 0;
+  do {
+    ++n;
+    h = c.ccw_next(h);
+  } while (h != kNone && h != start);
+  return h == kNone ? n + 1 : n;
+}
+
+uint32_t find_halfedge(const Connectivity& c, uint32_t a, uint32_t b) {
+  uint32_t start = c.vertex_he[a], h = start;
+  if (start == kNone) return kNone;
+  do {
+    if (c.target(h) == b) return h;
+    h = c.ccw_next(h);
+  } while (h != kNone && h != start);
+  return kNone;
+}
+
+bool link_condition(const Connectivity& c, uint32_t h) {
+  const uint32_t a = c.origin(h), b = c.target(h);
+  const bool border_edge = c.is_border_edge(h);
+  const bool a_border = c.is_border_vertex(a), b_border = c.is_border_vertex(b);
+  // An interior edge joining two border vertices would pinch the surface: the virtual vertex is a
+  // common neighbour that is not in the edge's link.
+  if (!border_edge && a_border && b_border) return false;
+  // Neighbours of a (including the far end of its last border edge).
+  std::vector<uint32_t> na, nb;
+  auto neighbours = [&c](uint32_t v, std::vector<uint32_t>& out) {
+    uint32_t start = c.vertex_he[v], g = start, last = kNone;
+    do {
+      out.push_back(c.target(g));
+      last = g;
+      g = c.ccw_next(g);
+    } while (g != kNone && g != start);
+    if (g == kNone) out.push_back(c.origin(prev_he(last)));
+  };
+  neighbours(a, na);
+  neighbours(b, nb);
+  const uint32_t opp0 = c.origin(prev_he(h));
+  const uint32_t opp1 = border_edge ? kNone : c.origin(prev_he(c.twin[h]));
+  int common = 0;
+  for (uint32_t x : na) {
+    if (x == b) continue;
+    if (std::find(nb.begin(), nb.end(), x) == nb.end()) continue;
+    if (x != opp0 && x != opp1) return false;
+    ++common;
+  }
+  if (common != (border_edge ? 1 : 2)) return false;
+  // Edges of the links: for an interior edge, both ends of valence 3 means a tetrahedron; for a
+  // border edge, a triangle whose three edges are all border is an isolated triangle.
+  if (!border_edge) {
+    if (!a_border && !b_border && valence(c, a) == 3 && valence(c, b) == 3) return false;
+  } else {
+    if (c.twin[next_he(h)] == kNone && c.twin[prev_he(h)] == kNone) return false;
+  }
+  return true;
+}
+
+void collapse_edge(Connectivity& c, uint32_t h) {
+  const uint32_t a = c.origin(h), b = c.target(h);
+  std::vector<uint32_t> ring;
+  outgoing_halfedges(c, b, ring);
+  for (uint32_t g : ring) c.he_vertex[g] = a;
+
+  auto glue = [&c](uint32_t x, uint32_t y) {
+    if (x != kNone) c.twin[x] = y;
+    if (y != kNone) c.twin[y] = x;
+  };
+  const uint32_t t1h = c.twin[h];
+  const uint32_t o1 = c.twin[next_he(h)], o2 = c.twin[prev_he(h)];
+  const uint32_t vc = c.origin(prev_he(h));
+  glue(o1, o2);
+  c.tri_alive[tri_of(h)] = 0;
+  --c.alive_triangles;
+  uint32_t o3 = kNone, o4 = kNone, vd = kNone;
+  if (t1h != kNone) {
+    o3 = c.twin[next_he(t1h)];
+    o4 = c.twin[prev_he(t1h)];
+    vd = c.origin(prev_he(t1h));
+    glue(o3, o4);
+    c.tri_alive[tri_of(t1h)] = 0;
+    --c.alive_triangles;
+  }
+  c.vertex_he[b] = kNone;
+  // Fresh outgoing half-edges for the vertices whose stored one may have died (see the sketch in
+  // the header: o2 = a→c, o4 = a→d, o1 = c→a, o3 = d→a after re-labelling).
+  auto first = [](std::initializer_list<uint32_t> hs) {
+    for (uint32_t x : hs)
+      if (x != kNone) return x;
+    return kNone;
+  };
+  c.vertex_he[a] = first({o2, o4, o1 != kNone ? next_he(o1) : kNone, o3 != kNone ? next_he(o3) : kNone});
+  c.vertex_he[vc] = first({o1, o2 != kNone ? next_he(o2) : kNone});
+  if (c.vertex_he[a] != kNone) c.vertex_he[a] = rewind_to_border(c, c.vertex_he[a]);
+  if (c.vertex_he[vc] != kNone) c.vertex_he[vc] = rewind_to_border(c, c.vertex_he[vc]);
+  if (vd != kNone) {
+    c.vertex_he[vd] = first({o3, o4 != kNone ? next_he(o4) : kNone});
+    if (c.vertex_he[vd] != kNone) c.vertex_he[vd] = rewind_to_border(c, c.vertex_he[vd]);
+  }
+}
+
+std::string validate_connectivity(const Connectivity& c) {
+  const auto nh = static_cast<uint32_t>(c.he_vertex.size());
+  std::vector<uint32_t> count(c.vertex_he.size(), 0), ring;
+  uint32_t alive = 0;
+  for (uint32_t t = 0; t < c.tri_alive.size(); ++t) {
+    if (!c.tri_alive[t]) continue;
+    ++alive;
+    for (uint32_t h = 3 * t; h < 3 * t + 3; ++h) {
+      uint32_t g = c.twin[h];
+      ++count[c.origin(h)];
+      if (c.origin(h) == c.target(h)) return "half-edge " + std::to_string(h) + " is a loop";
+      if (g == kNone) continue;
+      if (g >= nh || !c.tri_alive[tri_of(g)]) return "half-edge " + std::to_string(h) + " twins a dead triangle";
+      if (c.twin[g] != h) return "twin of " + std::to_string(h) + " is not symmetric";
+      if (c.origin(g) != c.target(h) || c.target(g) != c.origin(h))
+        return "twin of " + std::to_string(h) + " does not run the other way";
+    }
+  }
+  if (alive != c.alive_triangles) return "alive triangle count is stale";
+  for (uint32_t v = 0; v < c.vertex_he.size(); ++v) {
+    uint32_t h = c.vertex_he[v];
+    if (h == kNone) {
+      if (count[v] != 0) return "vertex " + std::to_string(v) + " has triangles but no half-edge";
+      continue;
+    }
+    if (!c.tri_alive[tri_of(h)] || c.origin(h) != v) return "vertex_he of " + std::to_string(v) + " is stale";
+    bool has_border = false;
+    outgoing_halfedges(c, v, ring);
+    for (uint32_t g : ring) has_border |= c.twin[g] == kNone;
+    if (ring.size() != count[v]) return "vertex " + std::to_string(v) + " is not a single fan";
+    if (has_border && c.twin[h] != kNone) return "vertex_he of border vertex " + std::to_string(v) + " is not the border one";
+    // Each neighbour appears once: a repeated one would be a non-manifold edge.
+    std::vector<uint32_t> nbrs;
+    for (uint32_t g : ring) nbrs.push_back(c.target(g));
+    std::sort(nbrs.begin(), nbrs.end());
+    if (std::adjacent_find(nbrs.begin(), nbrs.end()) != nbrs.end())
+      return "vertex " + std::to_string(v) + " has a repeated neighbour";
+  }
+  return {};
+}
+
+}  // namespace boundlod
