@@ -1,0 +1,32 @@
+// §5.2–5.3: choosing the generated vertex's height and bounding the total deviation.
+//
+// minimise_incremental: the paper's choice, t minimising max_k |D_k(t)| (its component along d,
+// eq. 4–5: the minimum of the upper envelope of |m_k t + b_k|).
+// propagate_boxes: Figure 9 at every cell vertex — each new triangle's box grows to contain every
+// touching old triangle's box moved by the deviation there (eq. 9), then by the rounding slack.
+// minimise_box_bound: the variant that picks t to minimise the resulting largest box bound
+// directly (convex in t: each box side is a max or min of affine functions of t).
+#pragma once
+
+#include <vector>
+
+#include "mapping/box.h"
+#include "mapping/overlay.h"
+
+namespace boundlod {
+
+double minimise_incremental(const std::vector<CellPoint>& points, Vec3 d);
+
+// Largest |D_k(t)| over the cell vertices: the incremental deviation E_{i,i-1} (eq. 3).
+double incremental_deviation(const std::vector<CellPoint>& points, Vec3 d, double t);
+
+// Fills new_boxes (one per new triangle) from old_boxes (one per old triangle of the
+// neighbourhood) and returns the largest farthest-corner bound among them.
+double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, const std::vector<Box>& old_boxes,
+                       int new_count, double slack, std::vector<Box>& new_boxes);
+
+// Golden-section search for the t in [t0 − radius, t0 + radius] minimising propagate_boxes' bound.
+double minimise_box_bound(const std::vector<CellPoint>& points, Vec3 d, double t0, double radius,
+                          const std::vector<Box>& old_boxes, int new_count, double slack);
+
+}  // namespace boundlod

@@ -1,0 +1,68 @@
+// The one entry point of the mapping module: can this edge be collapsed with a guaranteed
+// one-to-one mapping, where does the new vertex go, and what is the resulting error bound?
+//
+//   find_projection → place_in_kernel → check_one_to_one → build_overlay → minimise_height
+//   → propagate_boxes                                    (paper §4.1, 4.2, 4.3, 4.4, 5.2, 5.3)
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mapping/box.h"
+#include "mapping/overlay.h"
+#include "mapping/placement.h"
+#include "mesh/connectivity.h"
+
+namespace boundlod {
+
+enum class Reject {
+  None,
+  LinkCondition,        // would change the topology (Dey et al.)
+  BorderNotHandled,     // touches a border (§5.4 comes with the border mapping)
+  TooLarge,             // neighbourhood beyond kMaxNeighborhoodTriangles
+  NoFoldFreeDirection,  // §4.1: no direction within 90° of every normal (with margin)
+  FoldedProjection,     // a projected old triangle is not certainly positive
+  NotOneToOne,          // §4.3: a fan of a or b covers the angle space more than once
+  EmptyKernel,          // §4.2: no valid position for the generated vertex
+  Uncertain,            // the overlay could not be built without numerical doubt
+};
+
+const char* reject_name(Reject r);
+
+enum class HeightRule {
+  MinIncremental,  // the paper: minimise the incremental deviation (§5.2)
+  MinBoxBound,     // minimise the resulting total-deviation bound directly
+};
+
+struct CollapseOptions {
+  HeightRule height = HeightRule::MinBoxBound;
+  bool try_all_candidates = false;  // evaluate every valid 2D position, keep the smallest bound
+  bool quadric_hint = true;         // try the neighbourhood's quadric optimum as the first position
+  std::vector<CellPoint>* record_overlay = nullptr;  // tests: receives the chosen overlay's points
+};
+
+// What the simplifier's state looks like to the evaluator.
+struct MeshView {
+  const Connectivity* conn;
+  const std::vector<Vec3>* positions;
+  const std::vector<Box>* boxes;  // per triangle id
+};
+
+struct CollapseEvaluation {
+  Reject reason = Reject::None;
+  bool ok() const { return reason == Reject::None; }
+  Vec3 position;                      // the generated vertex
+  Vec3 direction;                     // the projection direction d (the frame is make_frame(a, d))
+  Vec2 planar;                        // the generated vertex's planar position p
+  double incremental = 0;             // max deviation between the old and new neighbourhoods
+  double bound = 0;                   // largest box bound among the new triangles
+  std::vector<uint32_t> new_tri_ids;  // the triangles that survive, in the neighbourhood's order
+  std::vector<Box> new_boxes;         // their boxes after the collapse
+  // Which fast paths were taken (for the benchmark's mix).
+  bool used_lp_direction = false;
+  Candidate candidate = Candidate::Midpoint;
+};
+
+CollapseEvaluation evaluate_collapse(const MeshView& mesh, uint32_t h, const CollapseOptions& options);
+
+}  // namespace boundlod

@@ -1,0 +1,58 @@
+#include "mapping/one_to_one.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "geom/predicates.h"
+#include "mapping/tolerances.h"
+
+namespace boundlod {
+
+bool all_positive(const std::vector<std::array<int, 3>>& tris, const Vec2* q) {
+  for (const auto& t : tris)
+    if (geom::orient2d(q[t[0]], q[t[1]], q[t[2]]) != geom::Sign::Positive) return false;
+  return true;
+}
+
+double smallest_angle_sine(Vec2 a, Vec2 b, Vec2 c) {
+  double area2 = std::fabs(cross(b - a, c - a));
+  double la = length(b - c), lb = length(c - a), lc = length(a - b);
+  // sin(angle at A) = 2·area / (|AB|·|AC|); the smallest angle is opposite the shortest edge.
+  double denom = std::max({lb * lc, la * lc, la * lb});
+  return denom > 0 ? area2 / denom : 0;
+}
+
+double fan_angle_sum(const std::vector<std::array<int, 3>>& tris, const std::vector<int>& fan, int center,
+                     const Vec2* q) {
+  double sum = 0;
+  for (int k : fan) {
+    const auto& t = tris[k];
+    int r = t[0] == center ? 0 : (t[1] == center ? 1 : 2);
+    Vec2 x = q[t[(r + 1) % 3]] - q[center], y = q[t[(r + 2) % 3]] - q[center];
+    sum += std::atan2(cross(x, y), dot(x, y));
+  }
+  return sum;
+}
+
+bool covers_once(double angle_sum) {
+  // Positive orientation makes every angle lie in (0, π) and the sum an exact multiple 2πk of
+  // the full turn; atan2's error (a few ulps per triangle) cannot bridge the gap to 3π.
+  return angle_sum > std::numbers::pi && angle_sum < 3 * std::numbers::pi;
+}
+
+bool new_fan_valid(Vec2 p, const Vec2* ring_q, int m) {
+  double sum = 0;
+  for (int j = 0; j < m; ++j) {
+    Vec2 w0 = ring_q[j], w1 = ring_q[(j + 1) % m];
+    // Positive orientation of (p, w_j, w_j+1) for every j is exactly "p strictly inside the
+    // kernel" (§4.2.1): p is to the left of every polygon edge.
+    if (geom::orient2d(p, w0, w1) != geom::Sign::Positive) return false;
+    if (smallest_angle_sine(p, w0, w1) < kMinProjectedSine) return false;
+    Vec2 x = w0 - p, y = w1 - p;
+    sum += std::atan2(cross(x, y), dot(x, y));
+  }
+  return covers_once(sum);
+}
+
+}  // namespace boundlod

@@ -1,0 +1,199 @@
+#include "mapping/overlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "geom/predicates.h"
+#include "mapping/one_to_one.h"
+#include "mapping/tolerances.h"
+
+namespace boundlod {
+namespace {
+
+using geom::Sign;
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// New triangle j = (g, ring[j], ring[j+1]) in local numbers: -1 stands for g.
+struct NewTri {
+  int w0, w1;
+};
+
+NewTri new_tri(const OverlayInput& in, int j) {
+  const int m = in.nb->ring_size();
+  return {2 + j, 2 + (j + 1) % m};
+}
+
+// Barycentric weights of x in the planar triangle (a, b, c) (extrapolated when x is outside).
+void barycentric(Vec2 a, Vec2 b, Vec2 c, Vec2 x, double w[3]) {
+  double area = cross(b - a, c - a);
+  w[0] = cross(b - x, c - x) / area;
+  w[1] = cross(c - x, a - x) / area;
+  w[2] = 1.0 - w[0] - w[1];
+}
+
+// N(x) − (slope · t · d) for x in new triangle j: the new surface at t = 0, and g's weight.
+Vec3 new_surface(const OverlayInput& in, int j, Vec2 x, double& slope) {
+  NewTri nt = new_tri(in, j);
+  double w[3];
+  barycentric(in.p, in.local_q[nt.w0], in.local_q[nt.w1], x, w);
+  slope = w[0];
+  return w[0] * lift(*in.frame, in.p, 0) + w[1] * in.local_pos[nt.w0] + w[2] * in.local_pos[nt.w1];
+}
+
+// Old surface at x in old triangle k.
+Vec3 old_surface(const OverlayInput& in, int k, Vec2 x) {
+  const auto& t = in.nb->old_tris[k];
+  double w[3];
+  barycentric(in.local_q[t[0]], in.local_q[t[1]], in.local_q[t[2]], x, w);
+  return w[0] * in.local_pos[t[0]] + w[1] * in.local_pos[t[1]] + w[2] * in.local_pos[t[2]];
+}
+
+// Conservative point-in-triangle: false only when x is certainly outside.
+bool may_contain(Vec2 a, Vec2 b, Vec2 c, Vec2 x) {
+  return geom::orient2d(a, b, x) != Sign::Negative && geom::orient2d(b, c, x) != Sign::Negative &&
+         geom::orient2d(c, a, x) != Sign::Negative;
+}
+
+uint64_t bit(int i) { return uint64_t{1} << i; }
+
+// An old vertex (a or b) lies in some new triangle(s): the new surface there vs. the vertex itself.
+bool add_old_vertex(const OverlayInput& in, int local, uint64_t fan_mask, std::vector<CellPoint>& out) {
+  const int m = in.nb->ring_size();
+  const Vec2 x = in.local_q[local];
+  bool found = false;
+  for (int j = 0; j < m; ++j) {
+    NewTri nt = new_tri(in, j);
+    if (!may_contain(in.p, in.local_q[nt.w0], in.local_q[nt.w1], x)) continue;
+    double slope;
+    Vec3 n0 = new_surface(in, j, x, slope);
+    out.push_back({x, n0 - in.local_pos[local], slope, fan_mask, bit(j)});
+    found = true;
+  }
+  return found;
+}
+
+// g lies in some old triangle(s).
+bool add_generated_vertex(const OverlayInput& in, std::vector<CellPoint>& out) {
+  const int m = in.nb->ring_size();
+  const uint64_t all_new = m == 64 ? ~uint64_t{0} : bit(m) - 1;
+  bool found = false;
+  for (int k = 0; k < static_cast<int>(in.nb->old_tris.size()); ++k) {
+    const auto& t = in.nb->old_tris[k];
+    if (!may_contain(in.local_q[t[0]], in.local_q[t[1]], in.local_q[t[2]], in.p)) continue;
+    // Barycentric coordinates in a projected needle would amplify rounding past the slack.
+    if (smallest_angle_sine(in.local_q[t[0]], in.local_q[t[1]], in.local_q[t[2]]) < kMinProjectedSine) return false;
+    out.push_back({in.p, lift(*in.frame, in.p, 0) - old_surface(in, k, in.p), 1.0, bit(k), all_new});
+    found = true;
+  }
+  return found;
+}
+
+// Ring vertex i: both surfaces pass through it (D = 0), but boxes still propagate there.
+void add_ring_vertices(const OverlayInput& in, std::vector<CellPoint>& out) {
+  const int m = in.nb->ring_size();
+  for (int i = 0; i < m; ++i) {
+    const int local = 2 + i;
+    uint64_t old_mask = 0;
+    for (int k = 0; k < static_cast<int>(in.nb->old_tris.size()); ++k) {
+      const auto& t = in.nb->old_tris[k];
+      if (t[0] == local || t[1] == local || t[2] == local) old_mask |= bit(k);
+    }
+    const uint64_t new_mask = bit(i) | bit((i + m - 1) % m);
+    out.push_back({in.local_q[local], {0, 0, 0}, 0.0, old_mask, new_mask});
+  }
+}
+
+// Interval [lo, hi] ⊂ [0, 1] that certainly contains the parameter s of the crossing of segment
+// p0 + s·(p1 − p0) with the line through n0, n1; empty (lo > hi) if they certainly do not cross.
+// s = cross(n0 − p0, dn) / cross(dp, dn); each cross product of rounded differences is off by at
+// most 8ε of the sum of its absolute products (two subtractions, two products, one difference).
+void crossing_interval(Vec2 p0, Vec2 p1, Vec2 n0, Vec2 n1, double& lo, double& hi) {
+  Vec2 dp = p1 - p0, dn = n1 - n0, r = n0 - p0;
+  double num = cross(r, dn), den = cross(dp, dn);
+  double enum_ = 8 * kEps * (std::fabs(r.x * dn.y) + std::fabs(r.y * dn.x));
+  double eden = 8 * kEps * (std::fabs(dp.x * dn.y) + std::fabs(dp.y * dn.x));
+  lo = 0;
+  hi = 1;
+  if (std::fabs(den) <= eden) return;  // nearly parallel: the whole segment
+  if (den < 0) {
+    num = -num;
+    den = -den;
+  }
+  double dlo = den - eden, dhi = den + eden;
+  double nlo = num - enum_, nhi = num + enum_;
+  double s_lo = nlo >= 0 ? nlo / dhi : nlo / dlo;
+  double s_hi = nhi >= 0 ? nhi / dlo : nhi / dhi;
+  // Division rounding: widen by a relative ulp.
+  s_lo -= 2 * kEps * std::fabs(s_lo) + 1e-300;
+  s_hi += 2 * kEps * std::fabs(s_hi) + 1e-300;
+  lo = std::max(0.0, s_lo);
+  hi = std::min(1.0, s_hi);
+}
+
+// Old interior edges: every edge of an old triangle that has a or b as an endpoint, with the
+// (one or two) old triangles on it.
+struct OldEdge {
+  int x0, x1;
+  uint64_t tris;
+};
+
+void collect_old_edges(const EdgeNeighborhood& nb, std::vector<OldEdge>& edges) {
+  edges.clear();
+  for (int k = 0; k < static_cast<int>(nb.old_tris.size()); ++k) {
+    const auto& t = nb.old_tris[k];
+    for (int e = 0; e < 3; ++e) {
+      int x0 = std::min(t[e], t[(e + 1) % 3]), x1 = std::max(t[e], t[(e + 1) % 3]);
+      if (x0 > 1) continue;  // a ring edge: on the polygon boundary
+      auto it = std::find_if(edges.begin(), edges.end(), [&](const OldEdge& o) { return o.x0 == x0 && o.x1 == x1; });
+      if (it == edges.end()) edges.push_back({x0, x1, bit(k)});
+      else it->tris |= bit(k);
+    }
+  }
+}
+
+void add_crossings(const OverlayInput& in, std::vector<CellPoint>& out) {
+  const int m = in.nb->ring_size();
+  std::vector<OldEdge> edges;
+  collect_old_edges(*in.nb, edges);
+  for (const OldEdge& e : edges) {
+    const Vec2 q0 = in.local_q[e.x0], q1 = in.local_q[e.x1];
+    for (int j = 0; j < m; ++j) {
+      const int w = 2 + j;  // new edge g – ring[j]
+      if (e.x0 == w || e.x1 == w) continue;  // they meet at the ring vertex, already a cell vertex
+      double lo, hi, rlo, rhi;
+      crossing_interval(q0, q1, in.p, in.local_q[w], lo, hi);
+      if (lo > hi) continue;
+      crossing_interval(in.p, in.local_q[w], q0, q1, rlo, rhi);
+      if (rlo > rhi) continue;
+      for (double s : {lo, hi}) {
+        Vec2 x = q0 + s * (q1 - q0);
+        Vec3 o = in.local_pos[e.x0] + s * (in.local_pos[e.x1] - in.local_pos[e.x0]);
+        for (int nj : {(j + m - 1) % m, j}) {
+          double slope;
+          Vec3 n0 = new_surface(in, nj, x, slope);
+          out.push_back({x, n0 - o, slope, e.tris, bit(nj)});
+        }
+        if (lo == hi) break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+bool build_overlay(const OverlayInput& in, std::vector<CellPoint>& out) {
+  out.clear();
+  uint64_t fan_a = 0, fan_b = 0;
+  for (int k : in.nb->fan_a) fan_a |= bit(k);
+  for (int k : in.nb->fan_b) fan_b |= bit(k);
+  add_ring_vertices(in, out);
+  if (!add_old_vertex(in, 0, fan_a, out)) return false;
+  if (!add_old_vertex(in, 1, fan_b, out)) return false;
+  if (!add_generated_vertex(in, out)) return false;
+  add_crossings(in, out);
+  return true;
+}
+
+}  // namespace boundlod

@@ -1,0 +1,45 @@
+// §4.4, §5.1: the planar overlay of the old neighbourhood (around edge a–b) and the new one
+// (around the generated vertex g at planar position p), reduced to what the deviation needs: its
+// cell vertices. At each cell vertex the deviation between the new and the old surface is
+//
+//     D(t) = base + (slope · t) · d          (paper eq. 4, as a 3D vector)
+//
+// where t is g's height along the projection direction d. Each point also names the old and the
+// new triangles whose overlay cells meet there, for the box propagation of §5.3 (Figure 9).
+//
+// Robustness: a crossing of an old and a new edge is not computed as a point. Its parameter along
+// the old edge is bounded by an interval from the rounding error of the intersection formula, and
+// both ends of that interval are emitted; since D is affine along the old edge within each cell,
+// the true crossing's deviation and box offset are convex combinations of the two ends, so the
+// bound and the boxes stay valid however close to parallel the edges are.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mapping/frame.h"
+#include "mapping/neighborhood.h"
+
+namespace boundlod {
+
+struct CellPoint {
+  Vec2 where;      // the planar point (for tests and diagnostics)
+  Vec3 base;       // D at t = 0
+  double slope;    // barycentric weight of g at this point, in [0, 1] up to rounding
+  uint64_t old_mask;  // bit i: old_tris[i] touches this point
+  uint64_t new_mask;  // bit j: new triangle j touches this point
+};
+
+struct OverlayInput {
+  const EdgeNeighborhood* nb;
+  const ProjectionFrame* frame;
+  const Vec3* local_pos;   // 3D positions by local vertex number (0 = a, 1 = b, 2 + i = ring[i])
+  const Vec2* local_q;     // their projections
+  Vec2 p;                  // planar position of g
+};
+
+// Appends every cell vertex of the overlay to `out`. Returns false if a point could not be
+// located in the other mesh (only possible through numerical doubt: the caller rejects).
+bool build_overlay(const OverlayInput& in, std::vector<CellPoint>& out);
+
+}  // namespace boundlod

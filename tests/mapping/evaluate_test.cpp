@@ -1,0 +1,305 @@
+// The collapse evaluator against brute force: for every collapsible edge of several generated
+// meshes, thousands of random points of the new neighbourhood are mapped back to the old one by
+// planar point location written here (not the overlay's code), and
+//  - their distance never exceeds the computed incremental deviation (eq. 3), which is attained
+//    at the arg-max cell vertex;
+//  - the old point lies in the new point's propagated box, for zero and for random old boxes
+//    (containment, eq. 9).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "boundlod/generate.h"
+#include "mapping/evaluate.h"
+#include "mapping/frame.h"
+#include "mapping/one_to_one.h"
+#include "mesh/connectivity.h"
+
+namespace boundlod {
+namespace {
+
+struct PlanarTri {
+  std::array<Vec2, 3> q;
+  std::array<Vec3, 3> x;
+  uint32_t id;
+};
+
+// Barycentric coordinates of x in planar triangle t.
+std::array<double, 3> bary(const PlanarTri& t, Vec2 x) {
+  double area = cross(t.q[1] - t.q[0], t.q[2] - t.q[0]);
+  double w0 = cross(t.q[1] - x, t.q[2] - x) / area, w1 = cross(t.q[2] - x, t.q[0] - x) / area;
+  return {w0, w1, 1 - w0 - w1};
+}
+
+// Brute-force point location: the triangle in which x is "most inside".
+int locate(const std::vector<PlanarTri>& tris, Vec2 x) {
+  int best = -1;
+  double best_min = -1e300;
+  for (int i = 0; i < static_cast<int>(tris.size()); ++i) {
+    auto w = bary(tris[i], x);
+    double mn = std::min({w[0], w[1], w[2]});
+    if (mn > best_min) best_min = mn, best = i;
+  }
+  return best_min > -1e-9 ? best : -1;
+}
+
+Vec3 at(const PlanarTri& t, Vec2 x) {
+  auto w = bary(t, x);
+  return w[0] * t.x[0] + w[1] * t.x[1] + w[2] * t.x[2];
+}
+
+bool in_box(Vec3 v, const Box& b, double tol) {
+  for (int i = 0; i < 3; ++i)
+    if (v[i] < b.lo[i] - tol || v[i] > b.hi[i] + tol) return false;
+  return true;
+}
+
+struct Stats {
+  int evaluated = 0, collapsible = 0, samples = 0;
+  double worst_ratio = 0;  // max sampled deviation / computed incremental deviation
+};
+
+// Checks one collapsible edge; returns false (with a gtest failure) on a violation.
+void check_collapse(const Mesh& mesh, const Connectivity& c, const std::vector<Box>& boxes, uint32_t h,
+                    const CollapseEvaluation& ev, const std::vector<CellPoint>& overlay, std::mt19937_64& rng,
+                    Stats& stats) {
+  const uint32_t a = c.origin(h), b = c.target(h);
+  ProjectionFrame f = make_frame(mesh.positions[a], ev.direction);
+  std::vector<PlanarTri> olds, news;
+  std::vector<uint32_t> ring;
+  double extent = 0;
+  for (uint32_t v : {a, b}) {
+    outgoing_halfedges(c, v, ring);
+    for (uint32_t g : ring) {
+      uint32_t t = tri_of(g);
+      if (v == b && (c.he_vertex[3 * t] == a || c.he_vertex[3 * t + 1] == a || c.he_vertex[3 * t + 2] == a)) continue;
+      PlanarTri pt{{}, {}, t}, nt{{}, {}, t};
+      bool dies = false;
+      for (int k = 0; k < 3; ++k) {
+        uint32_t u = c.he_vertex[3 * t + k];
+        pt.x[k] = mesh.positions[u];
+        pt.q[k] = project(f, pt.x[k]);
+        extent = std::max(extent, length(pt.x[k] - mesh.positions[a]));
+        bool moved = u == a || u == b;
+        nt.x[k] = moved ? ev.position : pt.x[k];
+        nt.q[k] = moved ? ev.planar : pt.q[k];
+      }
+      int moved = 0;
+      for (int k = 0; k < 3; ++k) moved += c.he_vertex[3 * t + k] == a || c.he_vertex[3 * t + k] == b;
+      dies = moved == 2;
+      olds.push_back(pt);
+      if (!dies) news.push_back(nt);
+    }
+  }
+  ASSERT_EQ(news.size(), ev.new_tri_ids.size());
+  const double tol = 1e-9 * extent;
+  std::uniform_real_distribution<double> u01(0, 1);
+  double worst = 0;
+  for (const PlanarTri& nt : news) {
+    int j = static_cast<int>(std::find(ev.new_tri_ids.begin(), ev.new_tri_ids.end(), nt.id) - ev.new_tri_ids.begin());
+    ASSERT_LT(j, static_cast<int>(ev.new_tri_ids.size()));
+    for (int s = 0; s < 60; ++s) {
+      double r1 = u01(rng), r2 = u01(rng);
+      if (r1 + r2 > 1) r1 = 1 - r1, r2 = 1 - r2;
+      Vec2 x = nt.q[0] + r1 * (nt.q[1] - nt.q[0]) + r2 * (nt.q[2] - nt.q[0]);
+      Vec3 n = nt.x[0] + r1 * (nt.x[1] - nt.x[0]) + r2 * (nt.x[2] - nt.x[0]);
+      int k = locate(olds, x);
+      ASSERT_GE(k, 0) << "a point of the new neighbourhood is outside the old one";
+      Vec3 o = at(olds[k], x);
+      worst = std::max(worst, length(n - o));
+      // eq. 9: for every point z of the old box, the original point o + z lies in n + new box.
+      const Box& ob = boxes[olds[k].id];
+      for (int corner = 0; corner < 8; ++corner) {
+        Vec3 z{corner & 1 ? ob.hi.x : ob.lo.x, corner & 2 ? ob.hi.y : ob.lo.y, corner & 4 ? ob.hi.z : ob.lo.z};
+        ASSERT_TRUE(in_box(o + z - n, ev.new_boxes[j], tol)) << "box containment fails at a sample";
+      }
+      ++stats.samples;
+    }
+  }
+  ASSERT_LE(worst, ev.incremental + tol) << "sampled deviation exceeds the incremental bound";
+  if (ev.incremental > 0) stats.worst_ratio = std::max(stats.worst_ratio, worst / ev.incremental);
+  // The bound is attained: brute force at the arg-max cell vertex gives the computed maximum.
+  const CellPoint* arg = nullptr;
+  double best = -1;
+  Vec3 d = ev.direction;
+  // The overlay's t: the generated vertex's height along d above its planar position.
+  double t = dot(ev.position - lift(f, ev.planar, 0), d);
+  for (const CellPoint& p : overlay) {
+    double v = length(p.base + (p.slope * t) * d);
+    if (v > best) best = v, arg = &p;
+  }
+  ASSERT_NE(arg, nullptr);
+  EXPECT_NEAR(best, ev.incremental, tol);
+  int kn = locate(news, arg->where), ko = locate(olds, arg->where);
+  if (kn >= 0 && ko >= 0) EXPECT_NEAR(length(at(news[kn], arg->where) - at(olds[ko], arg->where)), best, 1e-6 * extent);
+}
+
+Stats check_mesh(const Mesh& mesh, bool random_boxes, uint64_t seed) {
+  Connectivity c = build_connectivity(mesh.triangles, mesh.positions.size());
+  std::vector<Box> boxes(mesh.triangles.size());
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> side(0, 0.01);
+  if (random_boxes)
+    for (Box& b : boxes) {
+      b.lo = {-side(rng), -side(rng), -side(rng)};
+      b.hi = {side(rng), side(rng), side(rng)};
+    }
+  MeshView view{&c, &mesh.positions, &boxes};
+  Stats stats;
+  std::vector<CellPoint> overlay;
+  for (uint32_t h = 0; h < c.twin.size(); ++h) {
+    if (c.twin[h] == kNone || c.twin[h] < h) continue;
+    CollapseOptions opt;
+    opt.record_overlay = &overlay;
+    CollapseEvaluation ev = evaluate_collapse(view, h, opt);
+    ++stats.evaluated;
+    if (!ev.ok()) continue;
+    ++stats.collapsible;
+    check_collapse(mesh, c, boxes, h, ev, overlay, rng, stats);
+    if (::testing::Test::HasFatalFailure()) return stats;
+  }
+  return stats;
+}
+
+Mesh jitter(Mesh m, double amount, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-amount, amount);
+  for (Vec3& p : m.positions) p = p + Vec3{u(rng), u(rng), u(rng)};
+  return m;
+}
+
+void report(const char* name, const Stats& s) {
+  std::printf("%s: %d edges, %d collapsible, %d samples, max sampled/computed deviation %.6f\n", name, s.evaluated,
+              s.collapsible, s.samples, s.worst_ratio);
+}
+
+TEST(Evaluate, OverlayAndBoxesHoldOnTerrainAgainstBruteForce) {
+  Stats s = check_mesh(make_terrain(20, 0.2, 3), false, 1);
+  report("terrain", s);
+  EXPECT_GT(s.collapsible, s.evaluated / 2);
+}
+
+TEST(Evaluate, OverlayAndBoxesHoldOnJitteredSphereWithRandomBoxes) {
+  Stats s = check_mesh(jitter(make_sphere(16, 24), 0.02, 5), true, 2);
+  report("sphere", s);
+  EXPECT_GT(s.collapsible, s.evaluated / 2);
+}
+
+TEST(Evaluate, OverlayAndBoxesHoldOnWrinkledTorus) {
+  Stats s = check_mesh(jitter(make_wrinkled_torus(24), 0.01, 7), true, 3);
+  report("torus", s);
+  EXPECT_GT(s.collapsible, s.evaluated / 2);
+}
+
+TEST(Evaluate, PaperHeightRuleAlsoHolds) {
+  Mesh m = make_terrain(12, 0.3, 9);
+  Connectivity c = build_connectivity(m.triangles, m.positions.size());
+  std::vector<Box> boxes(m.triangles.size());
+  MeshView view{&c, &m.positions, &boxes};
+  std::mt19937_64 rng(4);
+  Stats s;
+  std::vector<CellPoint> overlay;
+  for (uint32_t h = 0; h < c.twin.size(); ++h) {
+    if (c.twin[h] == kNone || c.twin[h] < h) continue;
+    CollapseOptions opt{.height = HeightRule::MinIncremental, .record_overlay = &overlay};
+    CollapseEvaluation paper = evaluate_collapse(view, h, opt);
+    if (!paper.ok()) continue;
+    check_collapse(m, c, boxes, h, paper, overlay, rng, s);
+    if (HasFatalFailure()) return;
+    // Minimising the box bound directly is never worse than the paper's height.
+    CollapseEvaluation direct = evaluate_collapse(view, h, {});
+    ASSERT_TRUE(direct.ok());
+    EXPECT_LE(direct.bound, paper.bound * (1 + 1e-12));
+  }
+}
+
+TEST(Evaluate, BorderEdgesAreRejectedCleanly) {
+  Mesh m = make_grid(4);
+  Connectivity c = build_connectivity(m.triangles, m.positions.size());
+  std::vector<Box> boxes(m.triangles.size());
+  MeshView view{&c, &m.positions, &boxes};
+  int border = 0;
+  for (uint32_t h = 0; h < c.twin.size(); ++h) {
+    if (!c.is_border_vertex(c.origin(h)) && !c.is_border_vertex(c.target(h))) continue;
+    CollapseEvaluation ev = evaluate_collapse(view, h, {});
+    EXPECT_FALSE(ev.ok());
+    EXPECT_TRUE(ev.reason == Reject::BorderNotHandled || ev.reason == Reject::LinkCondition);
+    ++border;
+  }
+  EXPECT_GT(border, 0);
+}
+
+// A closed fan around the edge (0, 1) with the ring given in the plane z = height(i).
+Mesh edge_fan(const std::vector<Vec3>& ring_a, const std::vector<Vec3>& ring_b, Vec3 a, Vec3 b) {
+  // ring_a: c, x1, ..., d (ccw around a); ring_b: y1, ..., yk strictly between d and c (ccw around b).
+  Mesh m;
+  m.positions = {a, b};
+  for (Vec3 p : ring_a) m.positions.push_back(p);
+  for (Vec3 p : ring_b) m.positions.push_back(p);
+  const auto na = static_cast<uint32_t>(ring_a.size()), nr = static_cast<uint32_t>(m.positions.size() - 2);
+  m.triangles.push_back({0, 1, 2});                  // (a, b, c)
+  for (uint32_t i = 0; i + 1 < na; ++i) m.triangles.push_back({0, 2 + i, 3 + i});
+  m.triangles.push_back({0, 1 + na, 1});             // (a, d, b)
+  for (uint32_t i = na - 1; i < nr; ++i) m.triangles.push_back({1, 2 + i, 2 + (i + 1) % nr});
+  return m;
+}
+
+TEST(Evaluate, FoldedNeighbourhoodHasNoDirection) {
+  // A triangle of a's fan folded back under its neighbours: its normal points down while the
+  // opposite side's point up and sideways, so no direction is within 90° of all.
+  Mesh m = edge_fan({{0.5, 0.5, 0}, {-0.5, 0.5, 0}, {-0.5, -0.5, 0}, {0.5, -0.5, 0}},
+                    {{1.5, -0.5, 0}, {1.5, 0.5, 0}}, {0, 0, 0}, {1, 0, 0});
+  m.positions[3] = {0.2, 0.1, -0.05};  // pull x1 back over a: folds (a, c, x1) and (a, x1, x2)
+  Connectivity c = build_connectivity(m.triangles, m.positions.size());
+  std::vector<Box> boxes(m.triangles.size());
+  MeshView view{&c, &m.positions, &boxes};
+  CollapseEvaluation ev = evaluate_collapse(view, find_halfedge(c, 0, 1), {});
+  EXPECT_FALSE(ev.ok());
+  EXPECT_TRUE(ev.reason == Reject::NoFoldFreeDirection || ev.reason == Reject::FoldedProjection ||
+              ev.reason == Reject::NotOneToOne || ev.reason == Reject::EmptyKernel)
+      << reject_name(ev.reason);
+}
+
+TEST(Evaluate, FlatFanIsCollapsibleWithZeroError) {
+  Mesh m = edge_fan({{0.5, 0.6, 0}, {-0.6, 0.5, 0}, {-0.6, -0.5, 0}, {0.5, -0.6, 0}},
+                    {{1.6, -0.5, 0}, {1.6, 0.5, 0}}, {0, 0, 0}, {1, 0, 0});
+  Connectivity c = build_connectivity(m.triangles, m.positions.size());
+  std::vector<Box> boxes(m.triangles.size());
+  MeshView view{&c, &m.positions, &boxes};
+  CollapseEvaluation ev = evaluate_collapse(view, find_halfedge(c, 0, 1), {});
+  ASSERT_TRUE(ev.ok()) << reject_name(ev.reason);
+  EXPECT_LT(ev.bound, 1e-7);  // only the rounding slack
+  EXPECT_NEAR(ev.position.z, 0, 1e-12);
+}
+
+// Figure A.5: a polygon that winds twice around p. Every triangle (p, w_i, w_i+1) is positively
+// oriented, so p passes the kernel test, but the fan covers the angle space twice (4π).
+TEST(OneToOne, TwiceCoveredFanOfFigureA5IsRejected) {
+  std::vector<Vec2> pentagram;
+  for (int i = 0; i < 5; ++i) {
+    double ang = 2 * std::numbers::pi * (2 * i) / 5.0;  // 0°, 144°, 288°, 72°, 216°
+    pentagram.push_back({std::cos(ang), std::sin(ang)});
+  }
+  EXPECT_FALSE(new_fan_valid({0, 0}, pentagram.data(), 5));
+  std::vector<Vec2> pentagon;
+  for (int i = 0; i < 5; ++i) {
+    double ang = 2 * std::numbers::pi * i / 5.0;
+    pentagon.push_back({std::cos(ang), std::sin(ang)});
+  }
+  EXPECT_TRUE(new_fan_valid({0, 0}, pentagon.data(), 5));
+}
+
+TEST(OneToOne, NearDegenerateFanIsNeverAccepted) {
+  // p exactly on the line through two ring vertices: orientation zero → uncertain → rejected.
+  std::vector<Vec2> square = {{1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
+  EXPECT_FALSE(new_fan_valid({1, 0}, square.data(), 4));
+  // Within one ulp of the edge, outside: never accepted.
+  EXPECT_FALSE(new_fan_valid({std::nextafter(1.0, 2.0), 0}, square.data(), 4));
+  EXPECT_TRUE(new_fan_valid({0.5, 0}, square.data(), 4));
+}
+
+}  // namespace
+}  // namespace boundlod
