@@ -1,0 +1,61 @@
+// boundlod::geom — filtered sign predicates.
+//
+// Every predicate evaluates its expression once in double precision together with a PROVEN bound
+// on the rounding error of that evaluation (constants and derivations in tolerances.h). It returns
+// Positive or Negative only when |value| exceeds the bound, so the answer is then the sign of the
+// exact real-number expression of the given doubles. Otherwise it returns Uncertain. It is never
+// wrong; it may be unsure. Exact zeros (collinear, coplanar, orthogonal) are always Uncertain.
+//
+// What Uncertain means to the caller: the configuration is (numerically) degenerate, and the
+// operation that depended on the sign must be rejected — e.g. an edge collapse whose fold-free
+// test, kernel test or orientation test is Uncertain is not performed (docs/geom.md).
+//
+// Inputs are taken as exact: the predicate answers for the doubles it is given. A quantity that
+// was itself computed with rounding (a normal from a cross product, a line through two points)
+// must not be fed in as if exact; test the original points instead (orient2d of the polygon's
+// vertices, not an affine form with computed coefficients), or use the Bounded variants with
+// sign_with_margin and an explicit allowance for the input's own error.
+//
+// Non-finite inputs or overflow produce Uncertain (the comparisons involve NaN or inf).
+#pragma once
+
+#include "boundlod/mesh.h"
+
+namespace boundlod::geom {
+
+enum class Sign { Negative = -1, Uncertain = 0, Positive = 1 };
+
+// A computed value with a proven bound on its error: |exact - value| <= error (error >= 0).
+struct BoundedValue {
+  double value = 0;
+  double error = 0;
+};
+
+// Positive if value > error, Negative if -value > error, else Uncertain.
+Sign sign_of(BoundedValue v);
+
+// Sign relative to a margin >= 0: Positive only if the exact value is certainly > margin,
+// Negative only if it is certainly < -margin, else Uncertain. Use it when the inputs themselves
+// carry an error of at most `margin` in the evaluated quantity, or to demand a safety gap.
+Sign sign_with_margin(BoundedValue v, double margin);
+
+// Sign of (b - a) x (c - a): Positive when a, b, c turn counter-clockwise.
+// Filter: Shewchuk's orient2d stage A (tolerances.h, kOrient2dErrBound).
+Sign orient2d(Vec2 a, Vec2 b, Vec2 c);
+
+// Sign of ((b - a) x (c - a)) . (d - a): Positive when d lies on the side of the plane abc that
+// the normal of the counter-clockwise triangle abc points to. (This is minus Shewchuk's orient3d.)
+// Filter: Shewchuk's orient3d stage A (kOrient3dErrBound).
+Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d);
+
+// a . b with its error bound gamma_3-style (kDot3ErrBound); sign_of_dot = sign_of(dot_bounded).
+BoundedValue dot_bounded(Vec3 a, Vec3 b);
+Sign sign_of_dot(Vec3 a, Vec3 b);
+
+// c + sum_{i<n} a[i] * x[i], evaluated left to right from c, with its error bound
+// (affine_error_bound in tolerances.h). 0 <= n <= kAffineMaxTerms. Side-of-plane tests
+// "a . p <= c" are sign_of_affine(a, p, n, -c): Negative means strictly inside.
+BoundedValue affine_bounded(const double* a, const double* x, int n, double c);
+Sign sign_of_affine(const double* a, const double* x, int n, double c);
+
+}  // namespace boundlod::geom
