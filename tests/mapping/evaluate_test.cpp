@@ -134,7 +134,9 @@ void check_collapse(const Mesh& mesh, const Connectivity& c, const std::vector<B
   ASSERT_NE(arg, nullptr);
   EXPECT_NEAR(best, ev.incremental, tol);
   int kn = locate(news, arg->where), ko = locate(olds, arg->where);
-  if (kn >= 0 && ko >= 0) EXPECT_NEAR(length(at(news[kn], arg->where) - at(olds[ko], arg->where)), best, 1e-6 * extent);
+  if (kn >= 0 && ko >= 0) {
+    EXPECT_NEAR(length(at(news[kn], arg->where) - at(olds[ko], arg->where)), best, 1e-6 * extent);
+  }
 }
 
 Stats check_mesh(const Mesh& mesh, bool random_boxes, uint64_t seed) {
@@ -248,19 +250,16 @@ Mesh edge_fan(const std::vector<Vec3>& ring_a, const std::vector<Vec3>& ring_b, 
 }
 
 TEST(Evaluate, FoldedNeighbourhoodHasNoDirection) {
-  // A triangle of a's fan folded back under its neighbours: its normal points down while the
-  // opposite side's point up and sideways, so no direction is within 90° of all.
+  // Two triangles of a's fan folded flat back over their neighbours: their normals point
+  // straight down while the others point straight up, so no direction is within 90° of all.
   Mesh m = edge_fan({{0.5, 0.5, 0}, {-0.5, 0.5, 0}, {-0.5, -0.5, 0}, {0.5, -0.5, 0}},
                     {{1.5, -0.5, 0}, {1.5, 0.5, 0}}, {0, 0, 0}, {1, 0, 0});
-  m.positions[3] = {0.2, 0.1, -0.05};  // pull x1 back over a: folds (a, c, x1) and (a, x1, x2)
+  m.positions[3] = {0.6, 0.2, 0};  // x1 pulled across c: (a, c, x1) and (a, x1, x2) flip
   Connectivity c = build_connectivity(m.triangles, m.positions.size());
   std::vector<Box> boxes(m.triangles.size());
   MeshView view{&c, &m.positions, &boxes};
   CollapseEvaluation ev = evaluate_collapse(view, find_halfedge(c, 0, 1), {});
-  EXPECT_FALSE(ev.ok());
-  EXPECT_TRUE(ev.reason == Reject::NoFoldFreeDirection || ev.reason == Reject::FoldedProjection ||
-              ev.reason == Reject::NotOneToOne || ev.reason == Reject::EmptyKernel)
-      << reject_name(ev.reason);
+  EXPECT_EQ(ev.reason, Reject::NoFoldFreeDirection) << reject_name(ev.reason);
 }
 
 TEST(Evaluate, FlatFanIsCollapsibleWithZeroError) {
