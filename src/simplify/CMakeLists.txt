@@ -1,2 +1,5 @@
-# simplify/: see docs/design.md
-target_sources(boundlod PRIVATE)
+# simplify/: the greedy loop, lazy queue, stop criteria, progressive-mesh recording and extraction.
+target_sources(boundlod PRIVATE
+  progressive.cpp
+  simplify.cpp
+)

@@ -1,0 +1,161 @@
+// The greedy loop of §3.1 with the lazy evaluation of §7.1.
+#include "boundlod/simplify.h"
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+
+#include "mapping/evaluate.h"
+#include "mesh/connectivity.h"
+
+namespace boundlod {
+
+const char* stop_reason_name(StopReason r) {
+  switch (r) {
+    case StopReason::TargetTriangles: return "reached the target triangle count";
+    case StopReason::ErrorLimit: return "the next collapse would exceed the error limit";
+    case StopReason::NothingCollapsible: return "no edge can be collapsed with a guaranteed mapping";
+  }
+  return "?";
+}
+
+namespace {
+
+struct QueueEntry {
+  double cost;
+  uint32_t h;
+  uint32_t version;
+  bool operator<(const QueueEntry& o) const {  // min-heap on cost, ties by half-edge id
+    return cost != o.cost ? cost > o.cost : h > o.h;
+  }
+};
+
+class Simplifier {
+ public:
+  Simplifier(const Mesh& mesh, const SimplifyOptions& options)
+      : options_(options), positions_(mesh.positions), conn_(build_connectivity(mesh.triangles, mesh.positions.size())),
+        boxes_(mesh.triangles.size()), version_(conn_.twin.size(), 0), dirty_(conn_.twin.size(), 0) {
+    eval_options_.height = options.paper_height ? HeightRule::MinIncremental : HeightRule::MinBoxBound;
+  }
+
+  SimplifyResult run(const Mesh& mesh);
+
+ private:
+  uint32_t canonical(uint32_t h) const { return conn_.twin[h] != kNone && conn_.twin[h] < h ? conn_.twin[h] : h; }
+  void evaluate_and_push(uint32_t h);
+  void collapse(uint32_t h, const CollapseEvaluation& ev, SimplifyResult& result);
+  void touch_around(uint32_t v);
+
+  SimplifyOptions options_;
+  CollapseOptions eval_options_;
+  std::vector<Vec3> positions_;
+  Connectivity conn_;
+  std::vector<Box> boxes_;
+  std::vector<uint32_t> version_;  // per half-edge: bumps whenever its queue entry goes stale
+  std::vector<uint8_t> dirty_;     // lazy strategy: needs re-evaluation before use
+  std::priority_queue<QueueEntry> queue_;
+  std::vector<uint32_t> affected_, ring_;
+  uint64_t evaluations_ = 0, final_evaluations_ = 0;
+  double bound_ = 0;
+};
+
+void Simplifier::evaluate_and_push(uint32_t h) {
+  ++version_[h];
+  dirty_[h] = 0;
+  ++evaluations_;
+  CollapseEvaluation ev = evaluate_collapse({&conn_, &positions_, &boxes_}, h, eval_options_);
+  // Edges that cannot be collapsed now stay in the queue at infinite cost: if a later collapse
+  // nearby marks them dirty, they are looked at again once everything finite has gone.
+  queue_.push({ev.ok() ? ev.bound : std::numeric_limits<double>::infinity(), h, version_[h]});
+}
+
+// Edges whose neighbourhood includes a triangle at v: every edge at v or at one of its neighbours.
+void Simplifier::touch_around(uint32_t v) {
+  outgoing_halfedges(conn_, v, ring_);
+  for (uint32_t g : ring_) {
+    affected_.push_back(canonical(g));           // v → x
+    affected_.push_back(canonical(prev_he(g)));  // y → v (the only way to reach a border's last edge)
+  }
+}
+
+void Simplifier::collapse(uint32_t h, const CollapseEvaluation& ev, SimplifyResult& result) {
+  const uint32_t a = conn_.origin(h), b = conn_.target(h);
+  collapse_edge(conn_, h);
+  positions_[a] = ev.position;
+  for (size_t j = 0; j < ev.new_tri_ids.size(); ++j) boxes_[ev.new_tri_ids[j]] = ev.new_boxes[j];
+  bound_ = std::max(bound_, ev.bound);
+  result.pm.collapses.push_back({a, b, ev.position, bound_});
+  result.pm.triangles_after.push_back(conn_.alive_triangles);
+  if (options_.heavy_checks) {
+    std::string problem = validate_connectivity(conn_);
+    if (!problem.empty()) throw std::logic_error("connectivity invalid after collapse: " + problem);
+  }
+  // Everything within one ring of the new vertex's neighbours changed its neighbourhood.
+  affected_.clear();
+  outgoing_halfedges(conn_, a, ring_);
+  std::vector<uint32_t> around = ring_;
+  touch_around(a);
+  for (uint32_t g : around) touch_around(conn_.target(g));
+  if (conn_.is_border_vertex(a)) touch_around(conn_.origin(prev_he(around.back())));
+  std::sort(affected_.begin(), affected_.end());
+  affected_.erase(std::unique(affected_.begin(), affected_.end()), affected_.end());
+  for (uint32_t e : affected_) {
+    if (options_.strategy == Strategy::Complete) {
+      evaluate_and_push(e);
+    } else {
+      dirty_[e] = 1;
+    }
+  }
+}
+
+SimplifyResult Simplifier::run(const Mesh& mesh) {
+  SimplifyResult result;
+  result.pm.base = mesh;
+  result.pm.triangles_after.push_back(conn_.alive_triangles);
+  for (uint32_t h = 0; h < conn_.twin.size(); ++h)
+    if (canonical(h) == h) evaluate_and_push(h);
+  result.stop = StopReason::NothingCollapsible;
+  while (!queue_.empty()) {
+    if (conn_.alive_triangles <= options_.target_triangles) {
+      result.stop = StopReason::TargetTriangles;
+      break;
+    }
+    QueueEntry top = queue_.top();
+    queue_.pop();
+    const uint32_t h = top.h;
+    if (!conn_.tri_alive[tri_of(h)] || canonical(h) != h || top.version != version_[h]) continue;
+    if (dirty_[h]) {  // §7.1: re-evaluate, put back, pick again
+      evaluate_and_push(h);
+      continue;
+    }
+    if (top.cost == std::numeric_limits<double>::infinity()) continue;  // clean and not collapsible
+    // The entry is clean, so its cost is current; the evaluation itself (position, boxes) is not
+    // stored per edge, so it is recomputed for the collapse (counted apart from the evaluations).
+    ++final_evaluations_;
+    CollapseEvaluation ev = evaluate_collapse({&conn_, &positions_, &boxes_}, h, eval_options_);
+    if (!ev.ok()) throw std::logic_error("a clean edge's evaluation changed without a nearby collapse");
+    if (std::max(bound_, ev.bound) > options_.max_error) {
+      result.stop = StopReason::ErrorLimit;
+      break;
+    }
+    ++version_[h];
+    collapse(h, ev, result);
+  }
+  if (queue_.empty() && conn_.alive_triangles <= options_.target_triangles) result.stop = StopReason::TargetTriangles;
+  result.triangles = conn_.alive_triangles;
+  result.bound = bound_;
+  result.evaluations = evaluations_;
+  result.collapses = result.pm.collapses.size();
+  return result;
+}
+
+}  // namespace
+
+SimplifyResult simplify(const Mesh& mesh, const SimplifyOptions& options) {
+  Simplifier s(mesh, options);
+  return s.run(mesh);
+}
+
+}  // namespace boundlod
