@@ -7,6 +7,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "boundlod/mesh.h"
 
@@ -17,6 +19,8 @@ struct ReadOptions {
   bool apply_transforms = true;
   // Weld exactly equal positions within a part and drop unreferenced vertices.
   bool weld = true;
+  // Non-fatal problems (a missing .mtl, ...) are appended here; when null they go to stderr.
+  std::vector<std::string>* warnings = nullptr;
 };
 
 Scene read_scene(const std::filesystem::path& file, const ReadOptions& options = {});

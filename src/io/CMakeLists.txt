@@ -1,2 +1,12 @@
-# io/: see docs/design.md
-target_sources(boundlod PRIVATE)
+# io/: readers and writers behind read_scene / write_scene (include/boundlod/io.h).
+target_sources(boundlod PRIVATE
+  io.cpp
+  ply_header.cpp
+  read_ply.cpp
+  read_off.cpp
+  read_stl.cpp
+  read_obj.cpp
+  read_gltf.cpp
+  write_obj.cpp
+  write_ply.cpp
+)

@@ -1,0 +1,118 @@
+// read_scene / write_scene: pick the format by extension, weld, write atomically.
+#include "boundlod/io.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+#include "boundlod/error.h"
+#include "io/readers.h"
+#include "mesh/weld.h"
+
+namespace boundlod {
+namespace {
+
+std::string lower_extension(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+[[noreturn]] void unknown_format(const std::filesystem::path& file, const std::string& ext,
+                                 const std::string& expected) {
+  throw InputError(file.string(), "", "unknown format '" + ext + "' (expected " + expected + ")");
+}
+
+}  // namespace
+
+namespace detail {
+
+SourceFile load_source(const std::filesystem::path& path) {
+  SourceFile file{path, path.string(), path.stem().string(), {}};
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(file.name, "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(file.name, "", std::string("cannot open: ") + std::strerror(errno));
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<size_t>(in.tellg());
+  in.seekg(0, std::ios::beg);
+  file.bytes.resize(size);
+  if (size > 0 && !in.read(file.bytes.data(), static_cast<std::streamsize>(size)))
+    throw InputError(file.name, "", "read failed");
+  if (size == 0) throw InputError(file.name, "byte 0", "empty file");
+  return file;
+}
+
+}  // namespace detail
+
+Scene read_scene(const std::filesystem::path& file, const ReadOptions& options) {
+  const std::string ext = lower_extension(file);
+  static const char* kExpected = ".obj .ply .off .stl .gltf .glb";
+  if (ext != ".obj" && ext != ".ply" && ext != ".off" && ext != ".stl" && ext != ".gltf" && ext != ".glb")
+    unknown_format(file, ext, kExpected);
+
+  const detail::SourceFile source = detail::load_source(file);
+  Scene scene;
+  std::vector<std::string> warnings;
+  if (ext == ".obj") scene = detail::read_obj(source, warnings);
+  else if (ext == ".ply") scene = detail::read_ply(source);
+  else if (ext == ".off") scene = detail::read_off(source);
+  else if (ext == ".stl") scene = detail::read_stl(source);
+  else scene = detail::read_gltf(source, ext == ".glb", options.apply_transforms);
+
+  for (const std::string& w : warnings) {
+    if (options.warnings) options.warnings->push_back(source.name + ": " + w);
+    else std::fprintf(stderr, "warning: %s: %s\n", source.name.c_str(), w.c_str());
+  }
+  if (options.weld)
+    for (Part& part : scene.parts) weld_exact(part.mesh);
+  return scene;
+}
+
+WriteReport write_scene(const std::filesystem::path& file, const Scene& scene) {
+  const std::string ext = lower_extension(file);
+  if (ext != ".obj" && ext != ".ply") unknown_format(file, ext, ".obj .ply");
+
+  // Same folder as the target so the rename stays on one file system and is atomic.
+  std::filesystem::path temp = file;
+  temp += ".tmp." + std::to_string(::getpid());
+  std::FILE* out = std::fopen(temp.c_str(), "wb");
+  if (!out) throw InputError(file.string(), "", std::string("cannot write: ") + std::strerror(errno));
+
+  WriteReport report;
+  bool ok = true;
+  std::string reason;
+  try {
+    report = ext == ".obj" ? detail::write_obj(out, scene) : detail::write_ply(out, scene);
+  } catch (const std::exception& e) {
+    ok = false;
+    reason = e.what();
+  }
+  if (std::ferror(out)) {
+    ok = false;
+    reason = std::string("write failed: ") + std::strerror(errno);
+  }
+  if (std::fclose(out) != 0 && ok) {
+    ok = false;
+    reason = std::string("write failed: ") + std::strerror(errno);
+  }
+  std::error_code ec;
+  if (ok) std::filesystem::rename(temp, file, ec);
+  if (ok && ec) {
+    ok = false;
+    reason = "cannot rename temporary file: " + ec.message();
+  }
+  if (!ok) {
+    std::filesystem::remove(temp, ec);
+    throw InputError(file.string(), "", reason);
+  }
+  return report;
+}
+
+}  // namespace boundlod

@@ -1,0 +1,263 @@
+// OBJ reader: tinyobjloader parses; a pre-scan of our own checks what it accepts silently.
+//
+// tinyobjloader reads "nan" as 0, drops faces with bad indices with only a warning and forgets
+// usemtl names that no .mtl defines, so one cheap pass over the text first validates coordinates
+// and face indices with line numbers and collects the usemtl names.
+#include <tiny_obj_loader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "boundlod/error.h"
+#include "io/readers.h"
+#include "io/text_cursor.h"
+
+namespace boundlod::detail {
+namespace {
+
+constexpr const char* kPlaceholderMtl = "boundlod-placeholder.mtl";
+
+struct ObjScan {
+  std::set<std::string> usemtl_names;
+  bool has_mtllib = false;
+};
+
+// Highest positive index of one kind (v, vt, vn) and where it was, checked once the counts are known.
+struct IndexCheck {
+  long long count = 0;
+  long long max_index = 0;
+  size_t max_line = 0;
+};
+
+std::string line_at(size_t line) { return "line " + std::to_string(line); }
+
+void check_vertex_line(const std::string& file, TextCursor& in, long long vertex) {
+  for (int k = 0; k < 3; ++k) {
+    const std::string_view tok = in.token_on_line();
+    auto v = parse_double(tok);
+    if (!v) throw InputError(file, in.where(), "vertex " + std::to_string(vertex) + ": expected 3 coordinates");
+    if (!std::isfinite(*v)) throw InputError(file, in.where(), "vertex " + std::to_string(vertex) + ": non-finite coordinate");
+  }
+}
+
+// One "a/b/c" field of a face corner; negative indices count back from the current end.
+void check_index(const std::string& file, size_t line, std::string_view field, IndexCheck& c, const char* kind) {
+  if (field.empty()) return;
+  auto i = parse_integer(field);
+  if (!i) throw InputError(file, line_at(line), std::string("bad ") + kind + " index '" + std::string(field) + "'");
+  if (*i == 0 || *i < -c.count)
+    throw InputError(file, line_at(line), std::string(kind) + " index " + std::to_string(*i) + " out of range (" +
+                                              std::to_string(c.count) + " so far)");
+  if (*i > c.max_index) {
+    c.max_index = *i;
+    c.max_line = line;
+  }
+}
+
+void check_face_line(const std::string& file, TextCursor& in, IndexCheck (&checks)[3]) {
+  static const char* kKinds[3] = {"vertex", "texture coordinate", "normal"};
+  for (std::string_view corner = in.token_on_line(); !corner.empty(); corner = in.token_on_line()) {
+    for (int k = 0; k < 3; ++k) {
+      const size_t slash = corner.find('/');
+      check_index(file, in.line(), corner.substr(0, slash), checks[k], kKinds[k]);
+      if (slash == std::string_view::npos) break;
+      corner.remove_prefix(slash + 1);
+    }
+  }
+}
+
+ObjScan prescan(const SourceFile& file) {
+  ObjScan scan;
+  IndexCheck checks[3];  // v, vt, vn
+  TextCursor in(file.bytes.data(), file.bytes.data() + file.bytes.size());
+  in.set_comment_char('#');
+  while (!in.at_end()) {
+    const std::string_view key = in.token();
+    if (key == "v") check_vertex_line(file.name, in, checks[0].count++);
+    else if (key == "vt") ++checks[1].count;
+    else if (key == "vn") ++checks[2].count;
+    else if (key == "f") check_face_line(file.name, in, checks);
+    else if (key == "usemtl") scan.usemtl_names.insert(std::string(in.token_on_line()));
+    else if (key == "mtllib") scan.has_mtllib = true;
+    in.skip_line();
+  }
+  static const char* kKinds[3] = {"vertex", "texture coordinate", "normal"};
+  for (int k = 0; k < 3; ++k)
+    if (checks[k].max_index > checks[k].count)
+      throw InputError(file.name, line_at(checks[k].max_line),
+                       std::string(kKinds[k]) + " index " + std::to_string(checks[k].max_index) + " out of range (" +
+                           std::to_string(checks[k].count) + " in the file)");
+  return scan;
+}
+
+// Loads .mtl files beside the .obj; a missing one is a warning. Names used by usemtl but defined
+// nowhere are registered too, so tinyobjloader keeps them as the parts' material names.
+class MtlLoader : public tinyobj::MaterialReader {
+ public:
+  MtlLoader(std::filesystem::path dir, const ObjScan& scan, std::vector<std::string>& warnings)
+      : dir_(std::move(dir)), scan_(scan), warnings_(warnings) {}
+
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* map, std::string* warn, std::string* err) override {
+    if (name != kPlaceholderMtl) {
+      std::ifstream in(dir_ / name);
+      if (in) tinyobj::LoadMtl(map, materials, &in, warn, err);
+      else warnings_.push_back("material library '" + name + "' not found; materials keep only their names");
+    }
+    for (const std::string& used : scan_.usemtl_names) {
+      if (map->count(used)) continue;
+      tinyobj::material_t m;
+      m.name = used;
+      (*map)[used] = static_cast<int>(materials->size());
+      materials->push_back(m);
+      placeholders_.insert(used);
+    }
+    return true;
+  }
+
+  bool is_placeholder(const std::string& name) const { return placeholders_.count(name) > 0; }
+
+ private:
+  std::filesystem::path dir_;
+  const ObjScan& scan_;
+  std::vector<std::string>& warnings_;
+  std::set<std::string> placeholders_;
+};
+
+Material convert_material(const tinyobj::material_t& m) {
+  Material out;
+  out.name = m.name;
+  out.base_color = {m.diffuse[0], m.diffuse[1], m.diffuse[2], m.dissolve};
+  out.base_color_texture = m.diffuse_texname;
+  return out;
+}
+
+// The triangles of one part as tinyobjloader corners (three per triangle).
+struct PartCorners {
+  std::string name;
+  int material = -1;
+  std::vector<tinyobj::index_t> corners;
+};
+
+// One part per (group, material), in order of first appearance; polygons become fans.
+std::vector<PartCorners> split_parts(const std::vector<tinyobj::shape_t>& shapes, const std::string& stem) {
+  std::vector<PartCorners> parts;
+  for (const tinyobj::shape_t& shape : shapes) {
+    std::map<int, size_t> by_material;
+    const tinyobj::mesh_t& m = shape.mesh;
+    size_t offset = 0;
+    for (size_t f = 0; f < m.num_face_vertices.size(); ++f) {
+      const size_t n = m.num_face_vertices[f];
+      const int mat = f < m.material_ids.size() ? m.material_ids[f] : -1;
+      auto [it, added] = by_material.try_emplace(mat, parts.size());
+      if (added) parts.push_back({shape.name.empty() ? stem : shape.name, mat, {}});
+      auto& corners = parts[it->second].corners;
+      for (size_t i = 1; i + 1 < n; ++i) {
+        corners.push_back(m.indices[offset]);
+        corners.push_back(m.indices[offset + i]);
+        corners.push_back(m.indices[offset + i + 1]);
+      }
+      offset += n;
+    }
+  }
+  return parts;
+}
+
+// New indices for the entries of an attribute array that `index(corner)` uses, in their original
+// order, so a part carries only its own values. A corner without the attribute (-1) gets one extra
+// default value at the end. Returns the source index of each kept value (or -1 for the default).
+template <class IndexOf>
+std::vector<long long> compact(const std::vector<tinyobj::index_t>& corners, size_t count, IndexOf index,
+                               std::vector<uint32_t>& remap) {
+  std::vector<char> used(count + 1, 0);
+  for (const auto& c : corners) used[index(c) < 0 ? count : static_cast<size_t>(index(c))] = 1;
+  std::vector<long long> source;
+  remap.assign(count + 1, 0);
+  for (size_t i = 0; i <= count; ++i)
+    if (used[i]) {
+      remap[i] = static_cast<uint32_t>(source.size());
+      source.push_back(i == count ? -1 : static_cast<long long>(i));
+    }
+  return source;
+}
+
+template <class IndexOf>
+std::vector<Tri> corner_triangles(const std::vector<tinyobj::index_t>& corners, size_t count, IndexOf index,
+                                  const std::vector<uint32_t>& remap) {
+  std::vector<Tri> tris(corners.size() / 3);
+  for (size_t c = 0; c < corners.size(); ++c) {
+    const int i = index(corners[c]);
+    tris[c / 3][c % 3] = remap[i < 0 ? count : static_cast<size_t>(i)];
+  }
+  return tris;
+}
+
+Mesh build_mesh(const tinyobj::attrib_t& a, const std::vector<tinyobj::index_t>& corners) {
+  Mesh mesh;
+  std::vector<uint32_t> remap;
+  const size_t nv = a.vertices.size() / 3, nt = a.texcoords.size() / 2, nn = a.normals.size() / 3;
+  auto v_of = [](const tinyobj::index_t& c) { return c.vertex_index; };
+  auto t_of = [](const tinyobj::index_t& c) { return c.texcoord_index; };
+  auto n_of = [](const tinyobj::index_t& c) { return c.normal_index; };
+
+  for (long long i : compact(corners, nv, v_of, remap)) {
+    const auto k = static_cast<size_t>(i);
+    mesh.positions.push_back({a.vertices[3 * k], a.vertices[3 * k + 1], a.vertices[3 * k + 2]});
+  }
+  mesh.triangles = corner_triangles(corners, nv, v_of, remap);
+
+  const bool any_uv = std::any_of(corners.begin(), corners.end(), [](const auto& c) { return c.texcoord_index >= 0; });
+  if (any_uv) {
+    for (long long i : compact(corners, nt, t_of, remap)) {
+      const auto k = static_cast<size_t>(i);
+      mesh.uvs.push_back(i < 0 ? Vec2{} : Vec2{a.texcoords[2 * k], a.texcoords[2 * k + 1]});
+    }
+    mesh.uv_triangles = corner_triangles(corners, nt, t_of, remap);
+  }
+  const bool any_normal = std::any_of(corners.begin(), corners.end(), [](const auto& c) { return c.normal_index >= 0; });
+  if (any_normal) {
+    for (long long i : compact(corners, nn, n_of, remap)) {
+      const auto k = static_cast<size_t>(i);
+      mesh.normals.push_back(i < 0 ? Vec3{} : Vec3{a.normals[3 * k], a.normals[3 * k + 1], a.normals[3 * k + 2]});
+    }
+    mesh.normal_triangles = corner_triangles(corners, nn, n_of, remap);
+  }
+  return mesh;
+}
+
+}  // namespace
+
+Scene read_obj(const SourceFile& file, std::vector<std::string>& warnings) {
+  const ObjScan scan = prescan(file);
+  // Without any mtllib line the loader is never asked for materials; a placeholder library makes
+  // it register the usemtl names (prepending a line is harmless: the pre-scan reported the lines).
+  std::istringstream text(!scan.has_mtllib && !scan.usemtl_names.empty()
+                              ? std::string("mtllib ") + kPlaceholderMtl + "\n" + file.bytes
+                              : file.bytes);
+  MtlLoader loader(file.path.parent_path(), scan, warnings);
+  tinyobj::attrib_t attrib;
+  std::vector<tinyobj::shape_t> shapes;
+  std::vector<tinyobj::material_t> materials;
+  std::string warn, err;
+  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &text, &loader, false, false))
+    throw InputError(file.name, "", "tinyobjloader: " + err);
+
+  Scene scene;
+  for (const tinyobj::material_t& m : materials)
+    if (!loader.is_placeholder(m.name)) scene.materials.push_back(convert_material(m));
+  for (PartCorners& pc : split_parts(shapes, file.stem)) {
+    Part part;
+    part.name = pc.name;
+    if (pc.material >= 0 && static_cast<size_t>(pc.material) < materials.size())
+      part.material = materials[static_cast<size_t>(pc.material)].name;
+    part.mesh = build_mesh(attrib, pc.corners);
+    scene.parts.push_back(std::move(part));
+  }
+  return scene;
+}
+
+}  // namespace boundlod::detail
