@@ -1,1 +1,3 @@
-target_sources(boundlod_tests PRIVATE)
+target_sources(boundlod_tests PRIVATE
+  ply_test.cpp
+)
