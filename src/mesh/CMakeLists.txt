@@ -2,4 +2,5 @@
 target_sources(boundlod PRIVATE
   connectivity.cpp
   generate.cpp
+  weld.cpp
 )
