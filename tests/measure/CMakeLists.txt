@@ -1,1 +1,4 @@
-target_sources(boundlod_tests PRIVATE)
+target_sources(boundlod_tests PRIVATE
+  closest_point_test.cpp
+  hausdorff_test.cpp
+)
