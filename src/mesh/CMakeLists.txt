@@ -1,4 +1,5 @@
 # mesh/: the triangle mesh, connectivity for collapses, classification, generators.
 target_sources(boundlod PRIVATE
   generate.cpp
+  topology_stats.cpp
 )

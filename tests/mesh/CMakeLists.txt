@@ -1,1 +1,4 @@
-target_sources(boundlod_tests PRIVATE generate_test.cpp)
+target_sources(boundlod_tests PRIVATE
+  generate_test.cpp
+  topology_stats_test.cpp
+)
