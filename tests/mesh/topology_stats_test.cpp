@@ -38,7 +38,9 @@ TEST(TopologyStats, GridIsADiscWithOneBorderLoop) {
     EXPECT_EQ(s.nonmanifold_edges + s.nonmanifold_vertices + s.orientation_flips, 0u);
     EXPECT_EQ(s.degenerate_triangles + s.duplicate_triangles, 0u);
     EXPECT_TRUE(s.orientable);
-    if (n % 2 == 0) EXPECT_NEAR(s.bbox_diagonal, std::sqrt(2.0 + 0.01), 1e-12);  // peak z = 0.1 at the centre
+    if (n % 2 == 0) {  // the peak z = 0.1 is a vertex only for even n
+      EXPECT_NEAR(s.bbox_diagonal, std::sqrt(2.0 + 0.01), 1e-12);
+    }
     EXPECT_FALSE(s.has_uvs);
   }
 }
