@@ -1,4 +1,6 @@
 target_sources(boundlod_cli PRIVATE
   main.cpp
   cmd_demo.cpp
+  cmd_info.cpp
+  cmd_measure.cpp
 )

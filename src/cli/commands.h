@@ -11,5 +11,7 @@ struct Context {
 };
 
 void add_demo_command(CLI::App& app, Context& ctx);
+void add_info_command(CLI::App& app, Context& ctx);
+void add_measure_command(CLI::App& app, Context& ctx);
 
 }  // namespace boundlod::cli

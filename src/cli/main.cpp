@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "boundlod 0.1.0");
   boundlod::cli::Context ctx;
   boundlod::cli::add_demo_command(app, ctx);
+  boundlod::cli::add_info_command(app, ctx);
+  boundlod::cli::add_measure_command(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

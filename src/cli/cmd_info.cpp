@@ -1,0 +1,128 @@
+// `boundlod info FILE [--json]`: topology statistics per part and for the whole scene.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "boundlod/io.h"
+#include "boundlod/stats.h"
+#include "cli/commands.h"
+
+namespace boundlod::cli {
+namespace {
+
+nlohmann::ordered_json to_json(const MeshStats& s) {
+  auto vec = [](Vec3 v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); };
+  return {
+      {"vertices", s.vertices},
+      {"listed_vertices", s.listed_vertices},
+      {"triangles", s.triangles},
+      {"edges", s.edges},
+      {"border_edges", s.border_edges},
+      {"border_loops", s.border_loops},
+      {"nonmanifold_edges", s.nonmanifold_edges},
+      {"nonmanifold_vertices", s.nonmanifold_vertices},
+      {"orientation_flips", s.orientation_flips},
+      {"orientable", s.orientable},
+      {"components", s.components},
+      {"euler_characteristic", s.euler_characteristic},
+      {"genus", s.genus},  // −1: undefined (non-manifold or non-orientable component)
+      {"degenerate_triangles", s.degenerate_triangles},
+      {"duplicate_triangles", s.duplicate_triangles},
+      {"bbox_min", vec(s.bbox_min)},
+      {"bbox_max", vec(s.bbox_max)},
+      {"bbox_diagonal", s.bbox_diagonal},
+      {"has_uvs", s.has_uvs},
+      {"has_normals", s.has_normals},
+      {"has_colors", s.has_colors},
+  };
+}
+
+// One row per figure, one column per part (plus the total when there are several parts).
+void print_table(const Scene& scene, const SceneStats& stats) {
+  std::vector<std::string> headers;
+  std::vector<const MeshStats*> columns;
+  for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+    headers.push_back(scene.parts[i].name.empty() ? fmt::format("part {}", i) : scene.parts[i].name);
+    columns.push_back(&stats.parts[i]);
+  }
+  if (columns.size() != 1) {
+    headers.push_back("total");
+    columns.push_back(&stats.total);
+  }
+  using Field = std::string (*)(const MeshStats&);
+  const std::vector<std::pair<const char*, Field>> rows = {
+      {"vertices (used)", [](const MeshStats& s) { return fmt::format("{}", s.vertices); }},
+      {"vertices (listed)", [](const MeshStats& s) { return fmt::format("{}", s.listed_vertices); }},
+      {"triangles", [](const MeshStats& s) { return fmt::format("{}", s.triangles); }},
+      {"edges", [](const MeshStats& s) { return fmt::format("{}", s.edges); }},
+      {"border edges", [](const MeshStats& s) { return fmt::format("{}", s.border_edges); }},
+      {"border loops", [](const MeshStats& s) { return fmt::format("{}", s.border_loops); }},
+      {"non-manifold edges", [](const MeshStats& s) { return fmt::format("{}", s.nonmanifold_edges); }},
+      {"non-manifold vertices", [](const MeshStats& s) { return fmt::format("{}", s.nonmanifold_vertices); }},
+      {"orientation flips", [](const MeshStats& s) { return fmt::format("{}", s.orientation_flips); }},
+      {"orientable", [](const MeshStats& s) { return std::string(s.orientable ? "yes" : "no"); }},
+      {"components", [](const MeshStats& s) { return fmt::format("{}", s.components); }},
+      {"euler characteristic", [](const MeshStats& s) { return fmt::format("{}", s.euler_characteristic); }},
+      {"genus", [](const MeshStats& s) { return s.genus < 0 ? std::string("undefined") : fmt::format("{}", s.genus); }},
+      {"degenerate triangles", [](const MeshStats& s) { return fmt::format("{}", s.degenerate_triangles); }},
+      {"duplicate triangles", [](const MeshStats& s) { return fmt::format("{}", s.duplicate_triangles); }},
+      {"bbox min", [](const MeshStats& s) { return fmt::format("{:.6g} {:.6g} {:.6g}", s.bbox_min.x, s.bbox_min.y, s.bbox_min.z); }},
+      {"bbox max", [](const MeshStats& s) { return fmt::format("{:.6g} {:.6g} {:.6g}", s.bbox_max.x, s.bbox_max.y, s.bbox_max.z); }},
+      {"bbox diagonal", [](const MeshStats& s) { return fmt::format("{:.6g}", s.bbox_diagonal); }},
+      {"uvs / normals / colors", [](const MeshStats& s) {
+         return fmt::format("{} / {} / {}", s.has_uvs ? "yes" : "no", s.has_normals ? "yes" : "no",
+                            s.has_colors ? "yes" : "no");
+       }},
+  };
+  std::size_t label_width = 0;
+  for (const auto& row : rows) label_width = std::max(label_width, std::string(row.first).size());
+  std::vector<std::size_t> widths(columns.size());
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    widths[c] = headers[c].size();
+    for (const auto& row : rows) widths[c] = std::max(widths[c], row.second(*columns[c]).size());
+  }
+  fmt::print("{:<{}}", "", label_width);
+  for (std::size_t c = 0; c < columns.size(); ++c) fmt::print("  {:>{}}", headers[c], widths[c]);
+  fmt::print("\n");
+  for (const auto& row : rows) {
+    fmt::print("{:<{}}", row.first, label_width);
+    for (std::size_t c = 0; c < columns.size(); ++c) fmt::print("  {:>{}}", row.second(*columns[c]), widths[c]);
+    fmt::print("\n");
+  }
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& app, Context& ctx) {
+  auto* cmd = app.add_subcommand("info", "Print topology statistics of a mesh file, per part and in total");
+  static std::string file;
+  static bool json = false;
+  cmd->add_option("FILE", file, "Mesh file (.obj .ply .off .stl .gltf .glb)")->required();
+  cmd->add_flag("--json", json, "Print one JSON object {file, parts: [...], total: {...}}");
+  cmd->callback([&ctx] {
+    // Describe the file as it is: no welding, unreferenced vertices kept (listed_vertices).
+    Scene scene = read_scene(file, {.apply_transforms = true, .weld = false});
+    SceneStats stats = compute_stats(scene);
+    if (json) {
+      nlohmann::ordered_json out;
+      out["file"] = file;
+      out["parts"] = nlohmann::ordered_json::array();
+      for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+        nlohmann::ordered_json part{{"name", scene.parts[i].name}, {"material", scene.parts[i].material}};
+        part.update(to_json(stats.parts[i]));
+        out["parts"].push_back(std::move(part));
+      }
+      out["total"] = to_json(stats.total);
+      fmt::print("{}\n", out.dump(2));
+    } else {
+      fmt::print("{}: {} part{}\n", file, scene.parts.size(), scene.parts.size() == 1 ? "" : "s");
+      print_table(scene, stats);
+    }
+    ctx.exit_code = 0;
+  });
+}
+
+}  // namespace boundlod::cli
