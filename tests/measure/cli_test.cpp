@@ -1,0 +1,116 @@
+// `boundlod info` and `boundlod measure` end to end: the JSON keys that scripts depend on.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "support/models.h"
+
+namespace boundlod {
+namespace {
+
+// Writes an OBJ of an n × n flat grid at height z over [0,1]² (quads, like most OBJ files).
+void write_grid_obj(const std::filesystem::path& path, int n, double z) {
+  std::ofstream out(path);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) out << "v " << double(i) / n << ' ' << double(j) / n << ' ' << z << '\n';
+  auto id = [n](int i, int j) { return j * (n + 1) + i + 1; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      out << "f " << id(i, j) << ' ' << id(i + 1, j) << ' ' << id(i + 1, j + 1) << ' ' << id(i, j + 1) << '\n';
+}
+
+struct CliRun {
+  int exit_code;
+  std::string out;
+};
+
+// Runs the CLI with its output captured in `dir`/stdout.txt (test::temp_dir() would empty `dir`).
+CliRun run_cli(const std::filesystem::path& dir, const std::string& args) {
+  auto out_file = dir / "stdout.txt";
+  std::string cmd = std::string("\"") + BOUNDLOD_CLI_PATH + "\" " + args + " > \"" + out_file.string() + "\" 2>&1";
+  int status = std::system(cmd.c_str());
+  std::ifstream in(out_file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+TEST(CliMeasure, JsonHasTheScriptedKeys) {
+  auto dir = test::temp_dir();
+  write_grid_obj(dir / "a.obj", 6, 0);
+  write_grid_obj(dir / "b.obj", 4, 0.3);
+  CliRun r = run_cli(dir, "measure \"" + (dir / "a.obj").string() + "\" \"" + (dir / "b.obj").string() +
+                  "\" --json --samples 5000");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j.at("hausdorff").get<double>(), 0.3, 1e-6);  // OBJ text carries ~1e-7 rounding
+  EXPECT_NEAR(j.at("a_to_b").get<double>(), 0.3, 1e-6);
+  EXPECT_NEAR(j.at("b_to_a").get<double>(), 0.3, 1e-6);
+  EXPECT_NEAR(j.at("bbox_diagonal").get<double>(), std::sqrt(2.09), 1e-6);
+}
+
+TEST(CliInfo, JsonHasPartsAndTotal) {
+  auto dir = test::temp_dir();
+  write_grid_obj(dir / "grid.obj", 5, 0);
+  CliRun r = run_cli(dir, "info \"" + (dir / "grid.obj").string() + "\" --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.at("parts").is_array());
+  ASSERT_GE(j["parts"].size(), 1u);
+  EXPECT_TRUE(j["parts"][0].contains("name"));
+  EXPECT_TRUE(j["parts"][0].contains("material"));
+  const auto& t = j.at("total");
+  for (const char* key : {"vertices", "triangles", "edges", "border_edges", "border_loops", "nonmanifold_edges",
+                          "nonmanifold_vertices", "components", "degenerate_triangles", "duplicate_triangles",
+                          "bbox_diagonal", "euler_characteristic", "genus", "orientation_flips", "has_uvs",
+                          "has_normals", "has_colors"}) {
+    EXPECT_TRUE(t.contains(key)) << key;
+    EXPECT_TRUE(j["parts"][0].contains(key)) << key;
+  }
+  EXPECT_EQ(t["vertices"], 36);
+  EXPECT_EQ(t["triangles"], 50);
+  EXPECT_EQ(t["border_edges"], 20);
+  EXPECT_EQ(t["border_loops"], 1);
+  EXPECT_EQ(t["euler_characteristic"], 1);
+  EXPECT_EQ(t["genus"], 0);
+}
+
+TEST(CliInfo, TableIsReadable) {
+  auto dir = test::temp_dir();
+  write_grid_obj(dir / "grid.obj", 2, 0);
+  CliRun r = run_cli(dir, "info \"" + (dir / "grid.obj").string() + "\"");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("border loops"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("euler characteristic"), std::string::npos) << r.out;
+}
+
+TEST(CliInfo, MissingFileIsAnInputError) {
+  auto dir = test::temp_dir();
+  CliRun r = run_cli(dir, "info \"" + (dir / "nope.obj").string() + "\"");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("nope.obj"), std::string::npos) << r.out;
+}
+
+TEST(CliInfo, BunnyMatchesTheModelsReadme) {
+  BOUNDLOD_REQUIRE_MODEL(bunny, "stanford-bunny.obj");
+  auto dir = test::temp_dir();
+  CliRun r = run_cli(dir, "info \"" + bunny.string() + "\" --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto t = nlohmann::json::parse(r.out).at("total");
+  EXPECT_EQ(t["vertices"], 34834);
+  EXPECT_EQ(t["triangles"], 69451);
+  EXPECT_EQ(t["border_edges"], 223);
+  EXPECT_EQ(t["border_loops"], 5);
+  EXPECT_EQ(t["components"], 1);
+  EXPECT_EQ(t["euler_characteristic"], -3);
+}
+
+}  // namespace
+}  // namespace boundlod
