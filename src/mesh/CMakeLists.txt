@@ -2,5 +2,6 @@
 target_sources(boundlod PRIVATE
   connectivity.cpp
   generate.cpp
+  topology_stats.cpp
   weld.cpp
 )

@@ -1,1 +1,6 @@
-target_sources(boundlod_tests PRIVATE connectivity_test.cpp generate_test.cpp)
+target_sources(boundlod_tests PRIVATE
+  connectivity_test.cpp
+  generate_test.cpp
+  model_stats_test.cpp
+  topology_stats_test.cpp
+)
