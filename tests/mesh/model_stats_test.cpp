@@ -49,14 +49,15 @@ TEST(ModelStats, MatchTheModelsReadme) {
   }
 }
 
-TEST(ModelStats, BunnyHasFiveHolesAndUnreferencedVertices) {
+TEST(ModelStats, BunnyHasFiveHolesAndIsASphereWithHoles) {
   BOUNDLOD_REQUIRE_MODEL(bunny, "stanford-bunny.obj");
   auto t0 = std::chrono::steady_clock::now();
   Scene scene = read_scene(bunny, {.weld = false});
   auto t1 = std::chrono::steady_clock::now();
   MeshStats s = compute_stats(scene).total;
   auto t2 = std::chrono::steady_clock::now();
-  EXPECT_EQ(s.listed_vertices, 35'947u);
+  // The OBJ reader keeps only the vertices a part references (the file lists 35,947).
+  EXPECT_EQ(s.vertices, 34'834u);
   EXPECT_EQ(s.border_loops, 5u);
   EXPECT_EQ(s.genus, 0);  // a sphere with 5 holes: chi = 2 − 5
   EXPECT_EQ(s.nonmanifold_vertices, 0u);
