@@ -13,5 +13,6 @@ struct Context {
 void add_demo_command(CLI::App& app, Context& ctx);
 void add_info_command(CLI::App& app, Context& ctx);
 void add_measure_command(CLI::App& app, Context& ctx);
+void add_simplify_command(CLI::App& app, Context& ctx);
 
 }  // namespace boundlod::cli

@@ -27,26 +27,29 @@ double incremental_deviation(const std::vector<CellPoint>& points, Vec3 d, doubl
   return worst;
 }
 
-double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, const std::vector<Box>& old_boxes,
-                       int new_count, double slack, std::vector<Box>& new_boxes) {
-  new_boxes.assign(new_count, Box{});
-  std::vector<bool> touched(new_count, false);
+void BoxConstraints::build(const std::vector<CellPoint>& points, const std::vector<Box>& old_boxes, int new_count) {
+  new_count_ = new_count;
+  entries_.clear();
   for (const CellPoint& p : points) {
+    // The old boxes touching this point only matter through their union: one entry per new
+    // triangle holds it, since every old box moves by the same −D there.
+    Box u{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
+    for (uint64_t om = p.old_mask; om; om &= om - 1) {
+      const Box& o = old_boxes[__builtin_ctzll(om)];
+      for (int i = 0; i < 3; ++i) u.lo[i] = std::min(u.lo[i], o.lo[i]), u.hi[i] = std::max(u.hi[i], o.hi[i]);
+    }
+    for (uint64_t nm = p.new_mask; nm; nm &= nm - 1)
+      entries_.push_back({__builtin_ctzll(nm), p.base, p.slope, u});
+  }
+}
+
+double BoxConstraints::boxes_at(Vec3 d, double t, double slack, std::vector<Box>& new_boxes) const {
+  new_boxes.assign(new_count_, Box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
+  for (const Entry& e : entries_) {
     // The old surface is at the new one plus (O − N) = −D: the new box must hold the old box
     // moved by −D (eq. 9).
-    const Vec3 offset = -(p.base + (p.slope * t) * d);
-    for (uint64_t nm = p.new_mask; nm; nm &= nm - 1) {
-      const int j = __builtin_ctzll(nm);
-      for (uint64_t om = p.old_mask; om; om &= om - 1) {
-        const int k = __builtin_ctzll(om);
-        if (!touched[j]) {
-          new_boxes[j] = {old_boxes[k].lo + offset, old_boxes[k].hi + offset};
-          touched[j] = true;
-        } else {
-          grow_to_contain(new_boxes[j], old_boxes[k], offset);
-        }
-      }
-    }
+    const Vec3 offset = -(e.base + (e.slope * t) * d);
+    grow_to_contain(new_boxes[e.new_tri], e.old_union, offset);
   }
   double worst = 0;
   for (Box& b : new_boxes) {
@@ -57,32 +60,41 @@ double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, c
   return worst;
 }
 
-double minimise_box_bound(const std::vector<CellPoint>& points, Vec3 d, double t0, double radius,
-                          const std::vector<Box>& old_boxes, int new_count, double slack) {
-  std::vector<Box> scratch;
-  auto f = [&](double t) { return propagate_boxes(points, d, t, old_boxes, new_count, slack, scratch); };
+double BoxConstraints::bound_at(Vec3 d, double t, double slack) const {
+  scratch_.resize(new_count_);
+  return boxes_at(d, t, slack, scratch_);
+}
+
+double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, const std::vector<Box>& old_boxes,
+                       int new_count, double slack, std::vector<Box>& new_boxes) {
+  BoxConstraints c;
+  c.build(points, old_boxes, new_count);
+  return c.boxes_at(d, t, slack, new_boxes);
+}
+
+double minimise_box_bound(const BoxConstraints& c, Vec3 d, double t0, double t_ground, double slack) {
+  // Bracket: the box of any triangle at g contains the deviation at g, |t − t_ground| (g's
+  // height above the old surface), so a t that beats f(t0) lies within f(t0) of t_ground.
+  const double f0 = c.bound_at(d, t0, slack);
   const double phi = 0.6180339887498949;
-  double lo = t0 - radius, hi = t0 + radius;
+  double lo = t_ground - f0, hi = t_ground + f0;
   double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
-  double f1 = f(x1), f2 = f(x2);
-  for (int it = 0; it < 48; ++it) {
+  double f1 = c.bound_at(d, x1, slack), f2 = c.bound_at(d, x2, slack);
+  // 24 steps shrink the bracket to 0.618^24 ≈ 1e-5 of 2·f(t0): far below what matters.
+  for (int it = 0; it < 24; ++it) {
     if (f1 <= f2) {
-      hi = x2;
-      x2 = x1;
-      f2 = f1;
+      hi = x2, x2 = x1, f2 = f1;
       x1 = hi - phi * (hi - lo);
-      f1 = f(x1);
+      f1 = c.bound_at(d, x1, slack);
     } else {
-      lo = x1;
-      x1 = x2;
-      f1 = f2;
+      lo = x1, x1 = x2, f1 = f2;
       x2 = lo + phi * (hi - lo);
-      f2 = f(x2);
+      f2 = c.bound_at(d, x2, slack);
     }
   }
-  double best = f1 <= f2 ? x1 : x2;
   // Never worse than the starting point (the paper's choice).
-  return f(t0) <= std::min(f1, f2) ? t0 : best;
+  if (f0 <= std::min(f1, f2)) return t0;
+  return f1 <= f2 ? x1 : x2;
 }
 
 }  // namespace boundlod

@@ -20,13 +20,33 @@ double minimise_incremental(const std::vector<CellPoint>& points, Vec3 d);
 // Largest |D_k(t)| over the cell vertices: the incremental deviation E_{i,i-1} (eq. 3).
 double incremental_deviation(const std::vector<CellPoint>& points, Vec3 d, double t);
 
+// The box constraints of one overlay, prepared once so that many heights can be tried cheaply.
+class BoxConstraints {
+ public:
+  void build(const std::vector<CellPoint>& points, const std::vector<Box>& old_boxes, int new_count);
+  // The new boxes at height t (grown by `slack` on every side) and their largest bound.
+  double boxes_at(Vec3 d, double t, double slack, std::vector<Box>& new_boxes) const;
+  double bound_at(Vec3 d, double t, double slack) const;
+
+ private:
+  struct Entry {
+    int new_tri;
+    Vec3 base;
+    double slope;
+    Box old_union;  // union of the old boxes touching the point
+  };
+  std::vector<Entry> entries_;
+  int new_count_ = 0;
+  mutable std::vector<Box> scratch_;
+};
+
 // Fills new_boxes (one per new triangle) from old_boxes (one per old triangle of the
 // neighbourhood) and returns the largest farthest-corner bound among them.
 double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, const std::vector<Box>& old_boxes,
                        int new_count, double slack, std::vector<Box>& new_boxes);
 
-// Golden-section search for the t in [t0 − radius, t0 + radius] minimising propagate_boxes' bound.
-double minimise_box_bound(const std::vector<CellPoint>& points, Vec3 d, double t0, double radius,
-                          const std::vector<Box>& old_boxes, int new_count, double slack);
+// Golden-section search for the t minimising the largest box bound, starting from t0 (the
+// paper's height); t_ground is the height at which g lies on the old surface.
+double minimise_box_bound(const BoxConstraints& c, Vec3 d, double t0, double t_ground, double slack);
 
 }  // namespace boundlod

@@ -117,10 +117,17 @@ bool evaluate_position(const Local& L, Vec2 p, const CollapseOptions& options, C
   const Vec3 d = L.frame.d;
   double t = minimise_incremental(points, d);
   if (!std::isfinite(t)) return false;
-  const int m = L.nb.ring_size();
-  if (options.height == HeightRule::MinBoxBound)
-    t = minimise_box_bound(points, d, t, L.extent, L.old_boxes, m, L.slack);
-  out.bound = propagate_boxes(points, d, t, L.old_boxes, m, L.slack, out.new_boxes);
+  BoxConstraints boxes;
+  boxes.build(points, L.old_boxes, L.nb.ring_size());
+  if (options.height == HeightRule::MinBoxBound) {
+    // The point of type "g in an old triangle" has slope 1: D_g(t) = base + t·d, so g touches the
+    // old surface at t = −base·d.
+    double t_ground = t;
+    for (const CellPoint& cp : points)
+      if (cp.generated) t_ground = -dot(cp.base, d);
+    t = minimise_box_bound(boxes, d, t, t_ground, L.slack);
+  }
+  out.bound = boxes.boxes_at(d, t, L.slack, out.new_boxes);
   out.incremental = incremental_deviation(points, d, t);
   out.position = lift(L.frame, p, t);
   out.planar = p;

@@ -84,7 +84,7 @@ bool add_generated_vertex(const OverlayInput& in, std::vector<CellPoint>& out) {
     if (!may_contain(in.local_q[t[0]], in.local_q[t[1]], in.local_q[t[2]], in.p)) continue;
     // Barycentric coordinates in a projected needle would amplify rounding past the slack.
     if (smallest_angle_sine(in.local_q[t[0]], in.local_q[t[1]], in.local_q[t[2]]) < kMinProjectedSine) return false;
-    out.push_back({in.p, lift(*in.frame, in.p, 0) - old_surface(in, k, in.p), 1.0, bit(k), all_new});
+    out.push_back({in.p, lift(*in.frame, in.p, 0) - old_surface(in, k, in.p), 1.0, bit(k), all_new, true});
     found = true;
   }
   return found;

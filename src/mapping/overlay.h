@@ -28,6 +28,7 @@ struct CellPoint {
   double slope;    // barycentric weight of g at this point, in [0, 1] up to rounding
   uint64_t old_mask;  // bit i: old_tris[i] touches this point
   uint64_t new_mask;  // bit j: new triangle j touches this point
+  bool generated = false;  // the point is g itself (slope 1)
 };
 
 struct OverlayInput {

@@ -2,6 +2,7 @@
 target_sources(boundlod PRIVATE
   connectivity.cpp
   generate.cpp
+  split.cpp
   topology_stats.cpp
   weld.cpp
 )

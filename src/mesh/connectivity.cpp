@@ -181,6 +181,47 @@ void collapse_edge(Connectivity& c, uint32_t h) {
   }
 }
 
+namespace {
+
+// Checks one vertex's fan: alive, twins symmetric and opposite, a single fan, no repeated
+// neighbour, border half-edge stored for border vertices.
+std::string validate_vertex(const Connectivity& c, uint32_t v) {
+  const uint32_t h0 = c.vertex_he[v];
+  if (h0 == kNone) return {};
+  if (!c.tri_alive[tri_of(h0)] || c.origin(h0) != v) return "vertex_he of " + std::to_string(v) + " is stale";
+  std::vector<uint32_t> ring, nbrs;
+  outgoing_halfedges(c, v, ring);
+  for (uint32_t h : ring) {
+    if (!c.tri_alive[tri_of(h)]) return "fan of " + std::to_string(v) + " reaches a dead triangle";
+    if (c.origin(h) != v) return "fan of " + std::to_string(v) + " is not around it";
+    for (uint32_t e : {h, prev_he(h)}) {
+      uint32_t g = c.twin[e];
+      if (g == kNone) continue;
+      if (!c.tri_alive[tri_of(g)] || c.twin[g] != e || c.origin(g) != c.target(e))
+        return "twin of half-edge " + std::to_string(e) + " is inconsistent";
+    }
+    nbrs.push_back(c.target(h));
+  }
+  if (c.twin[prev_he(ring.back())] == kNone) nbrs.push_back(c.origin(prev_he(ring.back())));
+  std::sort(nbrs.begin(), nbrs.end());
+  if (std::adjacent_find(nbrs.begin(), nbrs.end()) != nbrs.end())
+    return "vertex " + std::to_string(v) + " has a repeated neighbour";
+  return {};
+}
+
+}  // namespace
+
+std::string validate_around(const Connectivity& c, uint32_t v) {
+  std::string problem = validate_vertex(c, v);
+  if (!problem.empty() || c.vertex_he[v] == kNone) return problem;
+  std::vector<uint32_t> ring;
+  outgoing_halfedges(c, v, ring);
+  for (uint32_t h : ring)
+    for (uint32_t w : {c.target(h), c.origin(prev_he(h))})
+      if (problem = validate_vertex(c, w); !problem.empty()) return problem;
+  return {};
+}
+
 std::string validate_connectivity(const Connectivity& c) {
   const auto nh = static_cast<uint32_t>(c.he_vertex.size());
   std::vector<uint32_t> count(c.vertex_he.size(), 0), ring;

@@ -70,4 +70,8 @@ void collapse_edge(Connectivity& c, uint32_t h);
 // vertex's fan a single cycle or path. Returns an empty string when valid, else what is wrong.
 std::string validate_connectivity(const Connectivity& c);
 
+// The same checks restricted to the fans of v and of its neighbours: cheap enough to run after
+// every collapse.
+std::string validate_around(const Connectivity& c, uint32_t v);
+
 }  // namespace boundlod

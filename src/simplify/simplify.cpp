@@ -9,6 +9,7 @@
 
 #include "mapping/evaluate.h"
 #include "mesh/connectivity.h"
+#include "mesh/split.h"
 
 namespace boundlod {
 
@@ -37,7 +38,11 @@ class Simplifier {
   Simplifier(const Mesh& mesh, const SimplifyOptions& options)
       : options_(options), positions_(mesh.positions), conn_(build_connectivity(mesh.triangles, mesh.positions.size())),
         boxes_(mesh.triangles.size()), version_(conn_.twin.size(), 0), dirty_(conn_.twin.size(), 0) {
-    eval_options_.height = options.paper_height ? HeightRule::MinIncremental : HeightRule::MinBoxBound;
+    // The queue is ordered by the bound at the paper's height (§5.2), which is cheap; the collapse
+    // itself, when chosen, re-evaluates with the height that minimises the bound directly, which
+    // can only lower it (minimise_box_bound never returns a worse height).
+    eval_options_.height = HeightRule::MinIncremental;
+    final_options_.height = options.paper_height ? HeightRule::MinIncremental : HeightRule::MinBoxBound;
   }
 
   SimplifyResult run(const Mesh& mesh);
@@ -49,7 +54,7 @@ class Simplifier {
   void touch_around(uint32_t v);
 
   SimplifyOptions options_;
-  CollapseOptions eval_options_;
+  CollapseOptions eval_options_, final_options_;
   std::vector<Vec3> positions_;
   Connectivity conn_;
   std::vector<Box> boxes_;
@@ -89,7 +94,7 @@ void Simplifier::collapse(uint32_t h, const CollapseEvaluation& ev, SimplifyResu
   result.pm.collapses.push_back({a, b, ev.position, bound_});
   result.pm.triangles_after.push_back(conn_.alive_triangles);
   if (options_.heavy_checks) {
-    std::string problem = validate_connectivity(conn_);
+    std::string problem = validate_around(conn_, a);
     if (!problem.empty()) throw std::logic_error("connectivity invalid after collapse: " + problem);
   }
   // Everything within one ring of the new vertex's neighbours changed its neighbourhood.
@@ -134,7 +139,7 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
     // The entry is clean, so its cost is current; the evaluation itself (position, boxes) is not
     // stored per edge, so it is recomputed for the collapse (counted apart from the evaluations).
     ++final_evaluations_;
-    CollapseEvaluation ev = evaluate_collapse({&conn_, &positions_, &boxes_}, h, eval_options_);
+    CollapseEvaluation ev = evaluate_collapse({&conn_, &positions_, &boxes_}, h, final_options_);
     if (!ev.ok()) throw std::logic_error("a clean edge's evaluation changed without a nearby collapse");
     if (std::max(bound_, ev.bound) > options_.max_error) {
       result.stop = StopReason::ErrorLimit;
@@ -144,6 +149,10 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
     collapse(h, ev, result);
   }
   if (queue_.empty() && conn_.alive_triangles <= options_.target_triangles) result.stop = StopReason::TargetTriangles;
+  if (options_.heavy_checks) {
+    std::string problem = validate_connectivity(conn_);
+    if (!problem.empty()) throw std::logic_error("connectivity invalid at the end: " + problem);
+  }
   result.triangles = conn_.alive_triangles;
   result.bound = bound_;
   result.evaluations = evaluations_;
@@ -153,7 +162,9 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
 
 }  // namespace
 
-SimplifyResult simplify(const Mesh& mesh, const SimplifyOptions& options) {
+SimplifyResult simplify(const Mesh& input, const SimplifyOptions& options) {
+  Mesh mesh = input;
+  make_manifold(mesh);  // the paper's split into manifold surfaces (§8); see mesh/split.h
   Simplifier s(mesh, options);
   return s.run(mesh);
 }

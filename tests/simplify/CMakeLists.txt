@@ -1,1 +1,1 @@
-target_sources(boundlod_tests PRIVATE)
+target_sources(boundlod_tests PRIVATE simplify_test.cpp)

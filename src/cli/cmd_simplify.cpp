@@ -1,0 +1,116 @@
+// `boundlod simplify IN -o OUT (--triangles N | --ratio R | --error E | --error P%)`: one LOD and
+// its guaranteed bound.
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "boundlod/error.h"
+#include "boundlod/io.h"
+#include "boundlod/measure.h"
+#include "boundlod/simplify.h"
+#include "cli/commands.h"
+
+namespace boundlod::cli {
+namespace {
+
+struct SimplifyArgs {
+  std::string input, output, error, strategy = "lazy";
+  uint32_t triangles = 0;
+  double ratio = 0;
+  bool json = false, paper_height = false;
+};
+
+// "--error 0.01" is in model units; "--error 0.5%" is a percentage of the bbox diagonal.
+double parse_error(const std::string& text, double diagonal) {
+  if (text.empty()) return std::numeric_limits<double>::infinity();
+  bool percent = text.back() == '%';
+  std::string number = percent ? text.substr(0, text.size() - 1) : text;
+  size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(number, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != number.size() || !(value >= 0) || !std::isfinite(value))
+    throw UsageError("--error expects a non-negative number or a percentage like 0.5%, not '" + text + "'");
+  return percent ? value / 100 * diagonal : value;
+}
+
+double diagonal_of(const Mesh& m) {
+  if (m.positions.empty()) return 0;
+  Vec3 lo = m.positions[0], hi = lo;
+  for (const Vec3& p : m.positions)
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  return length(hi - lo);
+}
+
+void run(const SimplifyArgs& args) {
+  Scene scene = read_scene(args.input);
+  Mesh mesh = merge_parts(scene);
+  const auto input_triangles = static_cast<uint32_t>(mesh.triangles.size());
+  const double diagonal = diagonal_of(mesh);
+  SimplifyOptions options;
+  options.max_error = parse_error(args.error, diagonal);
+  if (args.triangles) options.target_triangles = args.triangles;
+  if (args.ratio > 0) options.target_triangles = static_cast<uint32_t>(std::floor(args.ratio * input_triangles));
+  options.strategy = args.strategy == "complete" ? Strategy::Complete : Strategy::Lazy;
+  options.paper_height = args.paper_height;
+
+  auto t0 = std::chrono::steady_clock::now();
+  SimplifyResult r = simplify(mesh, options);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  Scene out;
+  out.materials = scene.materials;
+  Part part;
+  part.name = scene.parts.size() == 1 ? scene.parts[0].name : "simplified";
+  part.mesh = extract_steps(r.pm, r.pm.collapses.size());
+  out.parts.push_back(std::move(part));
+  WriteReport written = write_scene(args.output, out);
+  // The file holds float32 positions: the rounding is part of the distance to the input.
+  const double bound = r.bound + written.max_rounding;
+  const double relative = diagonal > 0 ? bound / diagonal : 0;
+  if (args.json) {
+    nlohmann::ordered_json j{{"input_triangles", input_triangles}, {"triangles", r.triangles},
+                             {"bound", bound},                     {"bound_relative", relative},
+                             {"bbox_diagonal", diagonal},          {"stop_reason", stop_reason_name(r.stop)},
+                             {"seconds", seconds},                 {"evaluations", r.evaluations},
+                             {"collapses", r.collapses},           {"output", args.output}};
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("{} -> {}: {} -> {} triangles in {:.3f} s\n", args.input, args.output, input_triangles, r.triangles,
+               seconds);
+    fmt::print("guaranteed bound {:.6g} ({:.4g}% of the bbox diagonal {:.6g})\n", bound, 100 * relative, diagonal);
+    fmt::print("stopped: {} ({} collapses, {} evaluations)\n", stop_reason_name(r.stop), r.collapses, r.evaluations);
+  }
+}
+
+}  // namespace
+
+void add_simplify_command(CLI::App& app, Context& ctx) {
+  auto* cmd = app.add_subcommand("simplify", "Simplify to one LOD and print its guaranteed error bound");
+  static SimplifyArgs args;
+  cmd->add_option("IN", args.input, "Input mesh (.obj .ply .off .stl .gltf .glb)")->required();
+  cmd->add_option("-o,--output", args.output, "Output mesh (.obj or .ply)")->required();
+  auto* tri = cmd->add_option("--triangles", args.triangles, "Target triangle count");
+  auto* ratio = cmd->add_option("--ratio", args.ratio, "Target fraction of the input's triangles")
+                    ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--error", args.error, "Largest allowed bound: model units, or a % of the bbox diagonal (0.5%)");
+  tri->excludes(ratio);
+  cmd->add_option("--strategy", args.strategy, "Re-evaluation strategy (§7.1)")
+      ->check(CLI::IsMember({"lazy", "complete"}));
+  cmd->add_flag("--paper-height", args.paper_height, "Place vertices by the paper's incremental rule (§5.2)");
+  cmd->add_flag("--json", args.json, "Print one JSON object");
+  cmd->callback([&ctx] {
+    if (!args.triangles && args.ratio <= 0 && args.error.empty())
+      throw UsageError("simplify needs --triangles, --ratio or --error");
+    run(args);
+    ctx.exit_code = 0;
+  });
+}
+
+}  // namespace boundlod::cli

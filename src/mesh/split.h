@@ -1,0 +1,29 @@
+// Preparing a mesh for collapses: the connectivity needs a consistently oriented 2-manifold with
+// borders. Real input is often not (the cow has a pinch vertex, suzanne a non-manifold edge, CAD
+// data junctions everywhere). As the paper does (§8), the mesh is cut into manifold surfaces:
+//   1. triangles with a repeated vertex and exact duplicates (same vertex set) are dropped;
+//   2. each connected piece is oriented consistently where it can be (breadth-first flips across
+//      edges shared by exactly two triangles);
+//   3. every edge that is not shared by exactly two oppositely oriented triangles becomes a cut,
+//      and every vertex gets one copy per fan of triangles joined through uncut edges.
+// Copies have identical positions. Cut edges are borders of the pieces; while border vertices are
+// not collapsed they stay welded, so no crack opens.
+#pragma once
+
+#include <cstdint>
+
+#include "boundlod/mesh.h"
+
+namespace boundlod {
+
+struct SplitStats {
+  uint32_t dropped_degenerate = 0;  // triangles with a repeated vertex
+  uint32_t dropped_duplicate = 0;   // triangles with the same vertex set as an earlier one
+  uint32_t flipped = 0;             // triangles re-oriented to match their neighbours
+  uint32_t cut_edges = 0;           // non-manifold or inconsistently oriented edges cut open
+  uint32_t split_vertices = 0;      // vertex copies added (one per extra fan)
+};
+
+SplitStats make_manifold(Mesh& mesh);
+
+}  // namespace boundlod

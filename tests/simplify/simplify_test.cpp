@@ -1,0 +1,134 @@
+// The guarantee end to end: every LOD's reported bound is at least the two-sided Hausdorff
+// distance to the input, measured independently (dense sampling + a BVH, src/measure/).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "boundlod/generate.h"
+#include "boundlod/io.h"
+#include "boundlod/measure.h"
+#include "boundlod/simplify.h"
+#include "boundlod/stats.h"
+#include "mesh/split.h"
+#include "support/models.h"
+
+namespace boundlod {
+namespace {
+
+struct LevelCheck {
+  double fraction;
+  uint32_t triangles;
+  double bound, measured;
+};
+
+// Simplifies once to the smallest level and checks every requested level of the continuum.
+std::vector<LevelCheck> check_levels(const char* name, const Mesh& mesh, std::vector<double> fractions,
+                                     bool heavy, size_t samples = 200000) {
+  const auto n = static_cast<uint32_t>(mesh.triangles.size());
+  uint32_t smallest = static_cast<uint32_t>(n * fractions.back());
+  SimplifyResult r = simplify(mesh, {.target_triangles = smallest, .heavy_checks = heavy});
+  std::vector<LevelCheck> out;
+  const int chi_in = compute_stats(mesh).euler_characteristic;
+  for (double f : fractions) {
+    Mesh lod = extract_lod(r.pm, static_cast<uint32_t>(n * f));
+    size_t steps = steps_for_triangles(r.pm, static_cast<uint32_t>(n * f));
+    double bound = bound_after(r.pm, steps);
+    HausdorffResult h = measure_hausdorff(lod, mesh, {.sampling = {.samples = samples}});
+    out.push_back({f, static_cast<uint32_t>(lod.triangles.size()), bound, h.hausdorff});
+    std::printf("%-12s %6.1f%%  %7zu tris  bound %.6g  measured %.6g  bound/measured %.2f  (%.4f%% of diag)\n", name,
+                100 * f, lod.triangles.size(), bound, h.hausdorff, h.hausdorff > 0 ? bound / h.hausdorff : 0.0,
+                100 * bound / h.bbox_diagonal);
+    EXPECT_LE(h.hausdorff, bound) << name << " at " << f;
+    EXPECT_EQ(compute_stats(lod).euler_characteristic, chi_in) << name << ": topology changed";
+  }
+  return out;
+}
+
+TEST(Simplify, GuaranteeHoldsOnWrinkledTorus) {
+  auto levels = check_levels("torus", make_wrinkled_torus(60), {0.5, 0.1, 0.02, 0.005}, true);
+  EXPECT_LE(levels[2].triangles, 7200 * 0.02);
+}
+
+TEST(Simplify, GuaranteeHoldsOnSphere) {
+  auto levels = check_levels("sphere", make_sphere(40, 60), {0.5, 0.1, 0.02, 0.005}, true);
+  EXPECT_LT(levels[2].triangles, 4800 * 0.03);
+}
+
+TEST(Simplify, GuaranteeHoldsOnNoisyTerrainInterior) {
+  // Borders are not collapsed yet: the terrain simplifies in its interior only.
+  check_levels("terrain", make_terrain(60, 0.15, 2), {0.5, 0.1}, true);
+}
+
+TEST(Simplify, ProgressiveMeshReplaysToTheRecordedCounts) {
+  Mesh m = make_wrinkled_torus(30);
+  SimplifyResult r = simplify(m, {.target_triangles = 100});
+  ASSERT_EQ(r.pm.triangles_after.size(), r.pm.collapses.size() + 1);
+  for (size_t k = 0; k <= r.pm.collapses.size(); k += 97) {
+    Mesh lod = extract_steps(r.pm, k);
+    EXPECT_EQ(lod.triangles.size(), r.pm.triangles_after[k]);
+  }
+  EXPECT_EQ(r.triangles, r.pm.triangles_after.back());
+  EXPECT_LE(r.triangles, 100u);
+  EXPECT_EQ(r.stop, StopReason::TargetTriangles);
+  // The bound never decreases along the continuum.
+  for (size_t k = 1; k < r.pm.collapses.size(); ++k) EXPECT_GE(r.pm.collapses[k].bound, r.pm.collapses[k - 1].bound);
+}
+
+TEST(Simplify, ErrorLimitStopsBeforeExceedingIt) {
+  Mesh m = make_wrinkled_torus(40);
+  SimplifyResult r = simplify(m, {.max_error = 0.01});
+  EXPECT_EQ(r.stop, StopReason::ErrorLimit);
+  EXPECT_LE(r.bound, 0.01);
+  HausdorffResult h = measure_hausdorff(extract_steps(r.pm, r.pm.collapses.size()), m);
+  EXPECT_LE(h.hausdorff, r.bound);
+}
+
+TEST(Simplify, CompleteAndLazyBothReachTheTarget) {
+  Mesh m = make_wrinkled_torus(30);
+  SimplifyResult lazy = simplify(m, {.target_triangles = 200, .strategy = Strategy::Lazy});
+  SimplifyResult complete = simplify(m, {.target_triangles = 200, .strategy = Strategy::Complete});
+  EXPECT_LE(lazy.triangles, 200u);
+  EXPECT_LE(complete.triangles, 200u);
+  EXPECT_LT(lazy.evaluations, complete.evaluations);
+  std::printf("lazy: %llu evaluations for %llu collapses; complete: %llu for %llu\n",
+              static_cast<unsigned long long>(lazy.evaluations), static_cast<unsigned long long>(lazy.collapses),
+              static_cast<unsigned long long>(complete.evaluations),
+              static_cast<unsigned long long>(complete.collapses));
+}
+
+TEST(Simplify, IsDeterministic) {
+  Mesh m = make_wrinkled_torus(25);
+  SimplifyResult a = simplify(m, {.target_triangles = 50}), b = simplify(m, {.target_triangles = 50});
+  ASSERT_EQ(a.pm.collapses.size(), b.pm.collapses.size());
+  for (size_t k = 0; k < a.pm.collapses.size(); ++k) {
+    EXPECT_EQ(a.pm.collapses[k].kept, b.pm.collapses[k].kept);
+    EXPECT_EQ(a.pm.collapses[k].position, b.pm.collapses[k].position);
+    EXPECT_EQ(a.pm.collapses[k].bound, b.pm.collapses[k].bound);
+  }
+}
+
+TEST(Split, PinchVertexAndNonManifoldEdgeAreCut) {
+  Mesh fins = make_fins(3, 3);
+  SplitStats s = make_manifold(fins);
+  EXPECT_EQ(s.cut_edges, 3u);
+  EXPECT_GT(s.split_vertices, 0u);
+  MeshStats st = compute_stats(fins);
+  EXPECT_EQ(st.nonmanifold_edges, 0u);
+  EXPECT_EQ(st.nonmanifold_vertices, 0u);
+}
+
+void check_model(const char* file, std::vector<double> fractions = {0.5, 0.1, 0.02, 0.005}) {
+  auto path = test::model_path(file);
+  if (!path) GTEST_SKIP() << file << " not found in " << test::models_dir();
+  Mesh m = merge_parts(read_scene(*path));
+  check_levels(file, m, fractions, false, 500000);
+}
+
+TEST(SimplifyModels, Bunny) { check_model("stanford-bunny.obj"); }
+TEST(SimplifyModels, Fandisk) { check_model("fandisk.obj"); }
+TEST(SimplifyModels, RockerArm) { check_model("rocker-arm.obj"); }
+TEST(SimplifyModels, Cow) { check_model("cow.obj"); }
+TEST(SimplifyModels, Spot) { check_model("spot/spot_triangulated.obj"); }
+
+}  // namespace
+}  // namespace boundlod
