@@ -1,8 +1,11 @@
 // OBJ reader: tinyobjloader parses; a pre-scan of our own checks what it accepts silently.
 //
-// tinyobjloader reads "nan" as 0, drops faces with bad indices with only a warning and forgets
-// usemtl names that no .mtl defines, so one cheap pass over the text first validates coordinates
-// and face indices with line numbers and collects the usemtl names.
+// tinyobjloader reads "nan" as 0, drops faces with bad indices with only a warning, forgets
+// usemtl names that no .mtl defines, and its number parser is not correctly rounded (a float
+// written in shortest form does not read back exactly). So one pass of our own over the text
+// parses the v / vt / vn values with std::from_chars (correctly rounded), validates coordinates
+// and face indices with line numbers and collects the usemtl names; tinyobjloader supplies the
+// faces, groups and materials.
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
@@ -22,6 +25,9 @@ namespace {
 constexpr const char* kPlaceholderMtl = "boundlod-placeholder.mtl";
 
 struct ObjScan {
+  std::vector<Vec3> positions;
+  std::vector<Vec2> uvs;
+  std::vector<Vec3> normals;
   std::set<std::string> usemtl_names;
   bool has_mtllib = false;
 };
@@ -35,12 +41,17 @@ struct IndexCheck {
 
 std::string line_at(size_t line) { return "line " + std::to_string(line); }
 
-void check_vertex_line(const std::string& file, TextCursor& in, long long vertex) {
-  for (int k = 0; k < 3; ++k) {
+// Reads `n` numbers of a v / vt / vn line (missing trailing ones allowed for vt only).
+void read_values(const std::string& file, TextCursor& in, const char* what, size_t number, int n, int required,
+                 double* out) {
+  for (int k = 0; k < n; ++k) {
     const std::string_view tok = in.token_on_line();
+    if (tok.empty() && k >= required) return;
     auto v = parse_double(tok);
-    if (!v) throw InputError(file, in.where(), "vertex " + std::to_string(vertex) + ": expected 3 coordinates");
-    if (!std::isfinite(*v)) throw InputError(file, in.where(), "vertex " + std::to_string(vertex) + ": non-finite coordinate");
+    const std::string name = std::string(what) + " " + std::to_string(number);
+    if (!v) throw InputError(file, in.where(), name + ": expected " + std::to_string(required) + " numbers");
+    if (!std::isfinite(*v)) throw InputError(file, in.where(), name + ": non-finite coordinate");
+    out[k] = *v;
   }
 }
 
@@ -77,9 +88,16 @@ ObjScan prescan(const SourceFile& file) {
   in.set_comment_char('#');
   while (!in.at_end()) {
     const std::string_view key = in.token();
-    if (key == "v") check_vertex_line(file.name, in, checks[0].count++);
-    else if (key == "vt") ++checks[1].count;
-    else if (key == "vn") ++checks[2].count;
+    if (key == "v") {
+      Vec3& p = scan.positions.emplace_back();
+      read_values(file.name, in, "vertex", static_cast<size_t>(checks[0].count++), 3, 3, &p.x);
+    } else if (key == "vt") {
+      Vec2& t = scan.uvs.emplace_back();
+      read_values(file.name, in, "texture coordinate", static_cast<size_t>(checks[1].count++), 2, 1, &t.x);
+    } else if (key == "vn") {
+      Vec3& n = scan.normals.emplace_back();
+      read_values(file.name, in, "normal", static_cast<size_t>(checks[2].count++), 3, 3, &n.x);
+    }
     else if (key == "f") check_face_line(file.name, in, checks);
     else if (key == "usemtl") scan.usemtl_names.insert(std::string(in.token_on_line()));
     else if (key == "mtllib") scan.has_mtllib = true;
@@ -196,17 +214,17 @@ std::vector<Tri> corner_triangles(const std::vector<tinyobj::index_t>& corners, 
   return tris;
 }
 
-Mesh build_mesh(const tinyobj::attrib_t& a, const std::vector<tinyobj::index_t>& corners) {
+Mesh build_mesh(const ObjScan& a, const std::vector<tinyobj::index_t>& corners) {
   Mesh mesh;
   std::vector<uint32_t> remap;
-  const size_t nv = a.vertices.size() / 3, nt = a.texcoords.size() / 2, nn = a.normals.size() / 3;
+  const size_t nv = a.positions.size(), nt = a.uvs.size(), nn = a.normals.size();
   auto v_of = [](const tinyobj::index_t& c) { return c.vertex_index; };
   auto t_of = [](const tinyobj::index_t& c) { return c.texcoord_index; };
   auto n_of = [](const tinyobj::index_t& c) { return c.normal_index; };
 
   for (long long i : compact(corners, nv, v_of, remap)) {
     const auto k = static_cast<size_t>(i);
-    mesh.positions.push_back({a.vertices[3 * k], a.vertices[3 * k + 1], a.vertices[3 * k + 2]});
+    mesh.positions.push_back(a.positions[k]);
   }
   mesh.triangles = corner_triangles(corners, nv, v_of, remap);
 
@@ -214,7 +232,7 @@ Mesh build_mesh(const tinyobj::attrib_t& a, const std::vector<tinyobj::index_t>&
   if (any_uv) {
     for (long long i : compact(corners, nt, t_of, remap)) {
       const auto k = static_cast<size_t>(i);
-      mesh.uvs.push_back(i < 0 ? Vec2{} : Vec2{a.texcoords[2 * k], a.texcoords[2 * k + 1]});
+      mesh.uvs.push_back(i < 0 ? Vec2{} : a.uvs[k]);
     }
     mesh.uv_triangles = corner_triangles(corners, nt, t_of, remap);
   }
@@ -222,7 +240,7 @@ Mesh build_mesh(const tinyobj::attrib_t& a, const std::vector<tinyobj::index_t>&
   if (any_normal) {
     for (long long i : compact(corners, nn, n_of, remap)) {
       const auto k = static_cast<size_t>(i);
-      mesh.normals.push_back(i < 0 ? Vec3{} : Vec3{a.normals[3 * k], a.normals[3 * k + 1], a.normals[3 * k + 2]});
+      mesh.normals.push_back(i < 0 ? Vec3{} : a.normals[k]);
     }
     mesh.normal_triangles = corner_triangles(corners, nn, n_of, remap);
   }
@@ -245,6 +263,10 @@ Scene read_obj(const SourceFile& file, std::vector<std::string>& warnings) {
   std::string warn, err;
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &text, &loader, false, false))
     throw InputError(file.name, "", "tinyobjloader: " + err);
+  // Both passes must agree on the value arrays, or the face indices would mean different things.
+  if (attrib.vertices.size() != 3 * scan.positions.size() || attrib.texcoords.size() != 2 * scan.uvs.size() ||
+      attrib.normals.size() != 3 * scan.normals.size())
+    throw InputError(file.name, "", "unsupported OBJ syntax (vertex counts disagree between parsers)");
 
   Scene scene;
   for (const tinyobj::material_t& m : materials)
@@ -254,7 +276,7 @@ Scene read_obj(const SourceFile& file, std::vector<std::string>& warnings) {
     part.name = pc.name;
     if (pc.material >= 0 && static_cast<size_t>(pc.material) < materials.size())
       part.material = materials[static_cast<size_t>(pc.material)].name;
-    part.mesh = build_mesh(attrib, pc.corners);
+    part.mesh = build_mesh(scan, pc.corners);
     scene.parts.push_back(std::move(part));
   }
   return scene;

@@ -1,5 +1,11 @@
-// OBJ writer: one `o` per part, float32 positions printed with %.9g (9 significant digits read
-// back as the same float), vt / vn when present, usemtl when the part has a material.
+// OBJ writer: one `o` per part, float32 positions, vt / vn when present, usemtl when the part has
+// a material.
+//
+// Numbers are printed as the shortest decimal that reads back as the same double (std::to_chars).
+// For a position that double is its float32 value, so double and float readers both get exactly
+// the float that max_rounding was measured against; %.9g would round-trip only for float readers
+// (a double reader would get the 9-digit decimal, up to 5e-10 relative away from the float).
+#include <charconv>
 #include <cstdio>
 
 #include "io/readers.h"
@@ -12,6 +18,19 @@ namespace {
 struct Offsets {
   size_t v = 1, vt = 1, vn = 1;
 };
+
+// Appends " <shortest round-trip decimal of v>" for each value.
+void write_numbers(std::FILE* out, const char* key, std::initializer_list<double> values) {
+  char buf[160];
+  char* p = buf;
+  for (const char* k = key; *k; ++k) *p++ = *k;
+  for (double v : values) {
+    *p++ = ' ';
+    p = std::to_chars(p, buf + sizeof buf - 2, v).ptr;
+  }
+  *p++ = '\n';
+  std::fwrite(buf, 1, static_cast<size_t>(p - buf), out);
+}
 
 void write_corner(std::FILE* out, size_t v, const size_t* vt, const size_t* vn) {
   if (vt && vn) std::fprintf(out, " %zu/%zu/%zu", v, *vt, *vn);
@@ -27,12 +46,12 @@ void write_part(std::FILE* out, const Part& part, Offsets& base, double& max_rou
   const bool bake = !is_identity(part.transform);
   for (const Vec3& p : m.positions) {
     const FloatPoint f = round_to_float(bake ? to_scene(part.transform, p) : p, max_rounding);
-    std::fprintf(out, "v %.9g %.9g %.9g\n", static_cast<double>(f.x), static_cast<double>(f.y), static_cast<double>(f.z));
+    write_numbers(out, "v", {f.x, f.y, f.z});
   }
   if (m.has_uvs())
-    for (const Vec2& t : m.uvs) std::fprintf(out, "vt %.9g %.9g\n", t.x, t.y);
+    for (const Vec2& t : m.uvs) write_numbers(out, "vt", {t.x, t.y});
   if (m.has_normals())
-    for (const Vec3& n : m.normals) std::fprintf(out, "vn %.9g %.9g %.9g\n", n.x, n.y, n.z);
+    for (const Vec3& n : m.normals) write_numbers(out, "vn", {n.x, n.y, n.z});
   for (size_t t = 0; t < m.triangles.size(); ++t) {
     std::fputc('f', out);
     for (size_t k = 0; k < 3; ++k) {

@@ -2,4 +2,6 @@ target_sources(boundlod_tests PRIVATE
   ply_test.cpp
   obj_test.cpp
   off_stl_test.cpp
+  write_test.cpp
+  weld_test.cpp
 )
