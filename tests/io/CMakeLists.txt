@@ -4,4 +4,5 @@ target_sources(boundlod_tests PRIVATE
   off_stl_test.cpp
   write_test.cpp
   weld_test.cpp
+  gltf_test.cpp
 )
