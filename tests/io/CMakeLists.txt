@@ -5,4 +5,5 @@ target_sources(boundlod_tests PRIVATE
   write_test.cpp
   weld_test.cpp
   gltf_test.cpp
+  models_test.cpp
 )
