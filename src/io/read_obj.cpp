@@ -128,10 +128,11 @@ class MtlLoader : public tinyobj::MaterialReader {
     }
     for (const std::string& used : scan_.usemtl_names) {
       if (map->count(used)) continue;
-      tinyobj::material_t m;
-      m.name = used;
-      (*map)[used] = static_cast<int>(materials->size());
-      materials->push_back(m);
+      // Through LoadMtl so that tinyobjloader initialises every field (a bare material_t leaves
+      // its texture options uninitialised).
+      std::istringstream definition("newmtl " + used + "\n");
+      std::string ignored;
+      tinyobj::LoadMtl(map, materials, &definition, &ignored, &ignored);
       placeholders_.insert(used);
     }
     return true;

@@ -6,4 +6,5 @@ target_sources(boundlod_tests PRIVATE
   weld_test.cpp
   gltf_test.cpp
   models_test.cpp
+  truncation_test.cpp
 )
