@@ -374,6 +374,8 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
 }  // namespace
 
 Scene read_gltf(const SourceFile& file, bool binary, bool apply_transforms) {
+  // tinygltf takes the size as unsigned int.
+  if (file.bytes.size() > 0xffffffffull) throw InputError(file.name, "", "file larger than 4 GiB");
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
   tinygltf::Model model;
