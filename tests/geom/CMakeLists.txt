@@ -1,1 +1,3 @@
-target_sources(boundlod_tests PRIVATE)
+target_sources(boundlod_tests PRIVATE
+  predicates_test.cpp
+)
