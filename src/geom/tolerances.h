@@ -81,10 +81,13 @@ inline constexpr int kLpMaxConstraints = 256;
 
 // A constraint a.x <= b counts as violated at x when a.x - b > kLpFeasibilityTol *
 // (sum |a_j x_j| + |b|): relative to the magnitude of the terms, i.e. to the size of the rounding
-// errors of the evaluation. 1e-9 is ~10^7 ulps: far above the error of the at most 4 levels of
-// projection in a 4-variable LP (a few hundred ulps for reasonably conditioned constraints), and
-// far below any geometric feature the simplifier cares about (coordinates are normalised).
-inline constexpr double kLpFeasibilityTol = 1e-9;
+// errors of the evaluation. 1e-12 is ~4500 ulps: above the error accumulated through at most 4
+// levels of projection for reasonably conditioned constraints (tens to hundreds of ulps), yet
+// small enough that a real violation is still seen at points far out on the box (at |x| ~ 1e9,
+// the implicit box, it resolves ~2e-3 on unit-scale data). A looser value (1e-9 was tried)
+// accepts real violations at far-away box vertices and then misreports disjoint parallel
+// half-planes as Unbounded.
+inline constexpr double kLpFeasibilityTol = 1e-12;
 
 // When a constraint is projected onto another's hyperplane, each new coefficient is a difference
 // of two terms; it is set to exactly 0 when |difference| <= kLpCancellationTol * (|t1| + |t2|).
@@ -95,7 +98,8 @@ inline constexpr double kLpCancellationTol = 64 * kUnitRoundoff;
 
 // When no box is given, the LP runs inside an implicit box |x_j| <= kLpImplicitBox and reports
 // Unbounded when the optimum grows with the box. Inputs are normalised (unit-scale coordinates),
-// so 2^40 ~ 1e12 is "infinity" while keeping ~1e-4 absolute resolution at the box.
-inline constexpr double kLpImplicitBox = 0x1p40;
+// so 2^30 ~ 1e9 acts as infinity while keeping the feasibility test meaningful at the box (see
+// kLpFeasibilityTol). An optimum beyond it is reported as Unbounded.
+inline constexpr double kLpImplicitBox = 0x1p30;
 
 }  // namespace boundlod::geom

@@ -1,3 +1,4 @@
 target_sources(boundlod_tests PRIVATE
   predicates_test.cpp
+  lp_test.cpp
 )
