@@ -514,8 +514,12 @@ MinimaxResult minimize_max_abs_affine_envelope(const double* m, const double* b,
   while (j < h && hull[j].slope < 0) ++j;
   assert(j >= 1 && j < h);  // the lines come in +- pairs, so both signs occur
   const Line &left = hull[j - 1], &right = hull[j];
-  const double t = (double)(((long double)left.intercept - right.intercept) /
-                            ((long double)right.slope - left.slope));
+  double t = (double)(((long double)left.intercept - right.intercept) / ((long double)right.slope - left.slope));
+  // Flat minimum reaching below the smallest root: the convention (lp.h) is the smallest root.
+  double smallest_root = HUGE_VAL;
+  for (int k = 0; k < n; ++k)
+    if (m[k] != 0) smallest_root = std::fmin(smallest_root, -b[k] / m[k]);
+  t = std::fmax(t, smallest_root);
   result.t = t;
   result.z = max_abs_affine(m, b, n, t);
   return result;

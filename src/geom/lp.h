@@ -86,8 +86,10 @@ KernelPointResult find_kernel_point(const Vec2* a, const double* b, int n, doubl
 // the polygon's bounding box, with a box derived from it, and the result moved back.
 KernelPointResult find_polygon_kernel_point(const Vec2* ring, int n, uint64_t seed = 0);
 
-// §5.2: t minimising f(t) = max_k |m_k t + b_k|, and z = f(t). Among minimisers the smallest t
-// is returned. If every m_k is 0, t = 0. n = 0 gives t = 0, z = 0.
+// §5.2: t minimising f(t) = max_k |m_k t + b_k|, and z = f(t). Some minimiser always lies between
+// the smallest and the largest root -b_k/m_k (m_k != 0); when the minimum is flat (a constant
+// term dominates) the returned t is the smallest minimiser that is >= the smallest root, in both
+// versions. If every m_k is 0, t = 0. n = 0 gives t = 0, z = 0.
 struct MinimaxResult {
   LpStatus status = LpStatus::Infeasible;
   double t = 0;
