@@ -504,3 +504,38 @@ TEST(FindKernelPoint, CentresInAThinRectangle) {
 
 }  // namespace
 }  // namespace boundlod::geom
+
+namespace boundlod::geom {
+namespace {
+
+// Garbage in (NaN, inf, 1e-300, 1e300, exact duplicates, all-zero rows): any status is fine, but
+// no crash, no hang, and an Optimal x is finite.
+TEST(Lp, HostileInputsNeverCrashAndOptimalIsFinite) {
+  Rng r(99);
+  const double specials[] = {0.0, -0.0, 1e-300, -1e-300, 1e300, -1e300, HUGE_VAL, -HUGE_VAL, NAN, 1.0, -1.0, 0x1p-1074};
+  long optimal = 0;
+  for (int t = 0; t < 3000; ++t) {
+    const int n = r.integer(0, 30);
+    std::array<double, 4> a[30];
+    double b[30];
+    for (int i = 0; i < n; ++i) {
+      for (double& x : a[i]) x = r.integer(0, 3) == 0 ? specials[r.integer(0, 11)] : r.uniform(-1, 1);
+      b[i] = r.integer(0, 4) == 0 ? specials[r.integer(0, 11)] : r.uniform(-1, 1);
+      if (i > 0 && r.integer(0, 4) == 0) a[i] = a[i - 1], b[i] = b[i - 1];
+    }
+    const std::array<double, 4> c = random_vector<4>(r, -1, 1);
+    const LpResult<4> x = lp_maximize4(a, b, n, c, {.box = r.integer(0, 1) ? 2.0 : 0.0, .seed = uint64_t(t)});
+    if (x.status == LpStatus::Optimal) {
+      ++optimal;
+      for (double v : x.x) ASSERT_TRUE(std::isfinite(v)) << t;
+    }
+    const LpResult<2> y = lp_maximize2(reinterpret_cast<const std::array<double, 2>*>(b), b, n / 2, {1, 1}, {.seed = uint64_t(t)});
+    if (y.status == LpStatus::Optimal) {
+      for (double v : y.x) ASSERT_TRUE(std::isfinite(v)) << t;
+    }
+  }
+  EXPECT_GT(optimal, 0);
+}
+
+}  // namespace
+}  // namespace boundlod::geom
