@@ -7,6 +7,7 @@
 // so non-finite data gives Uncertain.
 #include "geom/predicates.h"
 
+#include <algorithm>
 #include <bit>
 #include <cassert>
 #include <cmath>
@@ -70,8 +71,9 @@ Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
   const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
                            (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
                            (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
-  double max_diff = std::fabs(adx);
-  for (double v : {bdx, cdx, ady, bdy, cdy, adz, bdz, cdz}) max_diff = std::fmax(max_diff, std::fabs(v));
+  // (std::max, not fmax: a NaN difference makes det NaN and the answer Uncertain anyway.)
+  const double max_diff = std::max({std::fabs(adx), std::fabs(bdx), std::fabs(cdx), std::fabs(ady), std::fabs(bdy),
+                                    std::fabs(cdy), std::fabs(adz), std::fabs(bdz), std::fabs(cdz)});
   const double guard = kOrient3dUnderflowGuardScale * (1.0 + max_diff);
   // Our convention is the opposite sign (d above the plane is Positive).
   return sign_of(bounded(-det, kOrient3dErrBound * permanent, guard));
