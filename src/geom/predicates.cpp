@@ -74,7 +74,8 @@ Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
   // (std::max, not fmax: a NaN difference makes det NaN and the answer Uncertain anyway.)
   const double max_diff = std::max({std::fabs(adx), std::fabs(bdx), std::fabs(cdx), std::fabs(ady), std::fabs(bdy),
                                     std::fabs(cdy), std::fabs(adz), std::fabs(bdz), std::fabs(cdz)});
-  const double guard = kOrient3dUnderflowGuardScale * (1.0 + max_diff);
+  const double guard = max_diff <= kOrient3dUnderflowGuardMaxDiff ? kOrient3dUnderflowGuard
+                                                                   : kOrient3dUnderflowGuardScale * (1.0 + max_diff);
   // Our convention is the opposite sign (d above the plane is Positive).
   return sign_of(bounded(-det, kOrient3dErrBound * permanent, guard));
 }
@@ -96,7 +97,7 @@ BoundedValue affine_bounded(const double* a, const double* x, int n, double c) {
     value += term;
     magnitude += std::fabs(term);
   }
-  return bounded(value, affine_error_bound(n) * magnitude, n * kAffineUnderflowGuardPerTerm);
+  return bounded(value, affine_error_bound(n) * magnitude, kAffineUnderflowGuard);
 }
 
 Sign sign_of_affine(const double* a, const double* x, int n, double c) {

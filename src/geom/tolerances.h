@@ -32,6 +32,10 @@ constexpr double gamma_n(int n) { return n * kUnitRoundoff / (1.0 - n * kUnitRou
 // multiple of eta, so that its bound also holds for tiny inputs; for inputs of normal magnitude
 // the guard is far below one ulp of the relative bound and costs nothing. (eta itself is not
 // representable, so the guards below are written as powers of two >= the needed multiple.)
+// The guards are chosen as NORMAL numbers (>= 2^-1022), far above the few eta needed, so that a
+// predicate never does subnormal arithmetic on ordinary inputs (x86 microcode assists made
+// orient3d 10x slower with a subnormal guard). The price: inputs whose products are below
+// ~2^-950 always give Uncertain, which normalised models never produce.
 
 // orient2d: Shewchuk, "Adaptive Precision Floating-Point Arithmetic and Fast Robust Geometric
 // Predicates" (1997), section 4.3: with detleft = (ax-cx)(by-cy), detright = (ay-cy)(bx-cx)
@@ -40,16 +44,19 @@ constexpr double gamma_n(int n) { return n * kUnitRoundoff / (1.0 - n * kUnitRou
 // The 16u^2 term absorbs the rounding of the bound computation itself.
 inline constexpr double kOrient2dErrBound = (3.0 + 16.0 * kUnitRoundoff) * kUnitRoundoff;
 // Absolute part for underflow: two products, each <= eta, times (1 + u) for the final
-// subtraction: <= 3 eta. We use 32 eta = 2^-1070 (exactly representable, ample room).
-inline constexpr double kOrient2dUnderflowGuard = 0x1p-1070;
+// subtraction: <= 3 eta. We use 2^-1000 (normal, see above).
+inline constexpr double kOrient2dUnderflowGuard = 0x1p-1000;
 
 // orient3d: same paper, "o3derrboundA" = (7u + 56u^2) times the permanent
 // |adz|(|bdx cdy| + |cdx bdy|) + |bdz|(|cdx ady| + |adx cdy|) + |cdz|(|adx bdy| + |bdx ady|).
 inline constexpr double kOrient3dErrBound = (7.0 + 56.0 * kUnitRoundoff) * kUnitRoundoff;
 // Absolute part for underflow: the six 2x2 products contribute <= 2 eta per minor, multiplied by
 // the third coordinate difference (<= M = max |coordinate difference|), plus three more products:
-// <= (6M + 3) eta (1 + 4u). The guard used is 2^-1069 (1 + M) = 64 eta (1 + M), computed in
-// floating point (its own rounding loses < 2 eta, still far above what is needed).
+// <= (6M + 3) eta (1 + 4u). For M <= 2^60 that is < 2^63 eta = 2^-1012, and the constant guard
+// 2^-1000 is used; beyond, 2^-1069 (1 + M) = 64 eta (1 + M) computed in floating point (a normal
+// number there; its own rounding loses < 2 eta, far below the spare).
+inline constexpr double kOrient3dUnderflowGuard = 0x1p-1000;
+inline constexpr double kOrient3dUnderflowGuardMaxDiff = 0x1p60;
 inline constexpr double kOrient3dUnderflowGuardScale = 0x1p-1069;
 
 // Dot product of 3 terms: the error is <= gamma_3 S with S = sum |a_i b_i| exactly; S computed in
@@ -57,20 +64,20 @@ inline constexpr double kOrient3dUnderflowGuardScale = 0x1p-1069;
 // (1 - u). So the constant must be >= gamma_3 / ((1 - gamma_3)(1 - u)) = 3u (1 + 7u + O(u^2)).
 // (3 + 32u) u is exactly representable and larger.
 inline constexpr double kDot3ErrBound = (3.0 + 32.0 * kUnitRoundoff) * kUnitRoundoff;
-// Three products, each with absolute underflow error <= eta: 2^-1070 = 32 eta covers it.
-inline constexpr double kDot3UnderflowGuard = 0x1p-1070;
+// Three products, each with absolute underflow error <= eta (<= 4 eta with the sums): 2^-1000.
+inline constexpr double kDot3UnderflowGuard = 0x1p-1000;
 
 // Affine form c + sum_{i<n} a_i x_i, evaluated left to right starting from c: m = n + 1 terms.
 // Needed constant gamma_m / ((1 - gamma_m)(1 - u)) = m u / ((1 - 2 m u)(1 - u)); for m <= 2^20
 // the value m u (1 + 4 (m + 1) u) exceeds it, and is computed from exact operations except for
 // one addition and one multiplication, whose roundings the spare 2 m u of slack absorbs.
-// The absolute underflow guard is n * 2^-1073 (4 eta per product).
+// The absolute underflow guard: <= 2 eta per product, 2 n eta <= 2^-1067 for n <= 64; 2^-1000.
 inline constexpr int kAffineMaxTerms = 64;
 constexpr double affine_error_bound(int n) {
   const double m = n + 1;
   return (m * kUnitRoundoff) * (1.0 + 4.0 * (m + 1) * kUnitRoundoff);
 }
-inline constexpr double kAffineUnderflowGuardPerTerm = 0x1p-1073;
+inline constexpr double kAffineUnderflowGuard = 0x1p-1000;
 
 // ---- Heuristic tolerances of the small LPs (src/geom/lp.h) ----------------------------------
 // These never decide validity: every LP answer is re-verified by the caller with the predicates.

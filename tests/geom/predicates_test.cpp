@@ -276,7 +276,7 @@ TEST(Predicates, AffineNeverWrongOnRandomAndNearZeroInputs) {
   EXPECT_LE(random_tally.uncertain, random_tally.cases / 1000);
 }
 
-TEST(Predicates, TinyInputsInTheSubnormalRangeAreNeverWrong) {
+TEST(Predicates, TinyAndHugeInputsAreNeverWrong) {
   Rng r(8);
   Tally tally;
   for (long i = 0; i < 50000; ++i) {
@@ -293,6 +293,17 @@ TEST(Predicates, TinyInputsInTheSubnormalRangeAreNeverWrong) {
     if (HasFatalFailure()) return;
   }
   tally.print("tiny (subnormal products)");
+  // Huge coordinates (differences beyond 2^60: orient3d's scaled underflow guard branch).
+  Tally huge;
+  for (long i = 0; i < 20000; ++i) {
+    const double s = std::ldexp(1.0, r.integer(61, 200));
+    const Vec3 p = s * random_point3(r, 1), q = s * random_point3(r, 1), u = s * random_point3(r, 1);
+    Vec3 w = p + r.uniform(-1, 2) * (q - p) + r.uniform(-1, 2) * (u - p);
+    w.z = Rng::ulps(w.z, r.integer(-2, 2));
+    huge.add(orient3d(p, q, u, w), exact_orient3d(p, q, u, w), "orient3d huge", i);
+    if (HasFatalFailure()) return;
+  }
+  huge.print("orient3d huge near-coplanar");
 }
 
 TEST(Predicates, MarginSignIsCertainBeyondTheMargin) {
