@@ -40,7 +40,9 @@ struct CollapseRecord {
 };
 
 struct ProgressiveMesh {
-  Mesh base;                              // the input as simplified (welded, cleaned)
+  Mesh base;                              // the input cut into manifold surfaces (mesh/split.h)
+  std::vector<uint32_t> vertex_origin;    // per base vertex: the input vertex it copies; copies are
+                                          // locked, so extraction welds them back together
   std::vector<CollapseRecord> collapses;  // in order
   // Triangles after the first k collapses: base.triangles.size() − (triangles removed so far).
   std::vector<uint32_t> triangles_after;  // triangles_after[k] for k = 0 … collapses.size()

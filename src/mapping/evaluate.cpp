@@ -15,6 +15,7 @@ const char* reject_name(Reject r) {
   switch (r) {
     case Reject::None: return "collapsible";
     case Reject::LinkCondition: return "link condition";
+    case Reject::Locked: return "locked vertex";
     case Reject::BorderNotHandled: return "border case not handled";
     case Reject::TooLarge: return "neighbourhood too large";
     case Reject::NoFoldFreeDirection: return "no fold-free direction";
@@ -74,6 +75,7 @@ bool quadric_hint(const Local& L, Vec2& out) {
 
 Reject prepare(const MeshView& mesh, uint32_t h, Local& L, bool& used_lp) {
   const Connectivity& c = *mesh.conn;
+  if (mesh.locked && ((*mesh.locked)[c.origin(h)] || (*mesh.locked)[c.target(h)])) return Reject::Locked;
   if (!link_condition(c, h)) return Reject::LinkCondition;
   if (c.is_border_edge(h) || c.is_border_vertex(c.origin(h)) || c.is_border_vertex(c.target(h)))
     return Reject::BorderNotHandled;

@@ -18,6 +18,7 @@ namespace boundlod {
 enum class Reject {
   None,
   LinkCondition,        // would change the topology (Dey et al.)
+  Locked,               // an end is a locked vertex (a junction of non-manifold input)
   BorderNotHandled,     // touches a border (§5.4 comes with the border mapping)
   TooLarge,             // neighbourhood beyond kMaxNeighborhoodTriangles
   NoFoldFreeDirection,  // §4.1: no direction within 90° of every normal (with margin)
@@ -46,6 +47,7 @@ struct MeshView {
   const Connectivity* conn;
   const std::vector<Vec3>* positions;
   const std::vector<Box>* boxes;  // per triangle id
+  const std::vector<uint8_t>* locked = nullptr;  // per vertex: never collapsed (junctions)
 };
 
 struct CollapseEvaluation {

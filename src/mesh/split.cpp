@@ -142,6 +142,9 @@ SplitStats make_manifold(Mesh& m) {
     parent[find(parent, q0)] = find(parent, q1);
   }
   // One vertex per class of corners; the first class of each vertex keeps its id.
+  stats.origin.resize(m.positions.size());
+  std::iota(stats.origin.begin(), stats.origin.end(), 0u);
+  stats.junction.assign(m.positions.size(), 0);
   std::vector<uint32_t> class_vertex(nc, 0xffffffffu);
   std::vector<uint8_t> vertex_taken(m.positions.size(), 0);
   for (uint32_t c = 0; c < nc; ++c) {
@@ -154,6 +157,9 @@ SplitStats make_manifold(Mesh& m) {
       } else {
         class_vertex[root] = static_cast<uint32_t>(m.positions.size());
         m.positions.push_back(m.positions[v]);
+        stats.origin.push_back(v);
+        stats.junction.push_back(1);
+        stats.junction[v] = 1;
         ++stats.split_vertices;
       }
     }

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "boundlod/mesh.h"
 
@@ -22,6 +23,11 @@ struct SplitStats {
   uint32_t flipped = 0;             // triangles re-oriented to match their neighbours
   uint32_t cut_edges = 0;           // non-manifold or inconsistently oriented edges cut open
   uint32_t split_vertices = 0;      // vertex copies added (one per extra fan)
+  // For every vertex of the result, the vertex of the input it copies (identity for most): the
+  // junctions, where a copy and its original must stay together, are the vertices whose origin
+  // is shared with another.
+  std::vector<uint32_t> origin;
+  std::vector<uint8_t> junction;  // 1 for every copy and every vertex that was copied
 };
 
 SplitStats make_manifold(Mesh& mesh);

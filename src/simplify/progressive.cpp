@@ -33,12 +33,14 @@ Mesh extract_steps(const ProgressiveMesh& pm, size_t steps) {
     pos[c.kept] = c.position;
   }
   // Resolve chains with path halving: each vertex ends at the survivor it merged into.
-  auto find = [&parent](uint32_t v) {
+  // Locked junction copies never move, so mapping them to their origin re-welds the pieces.
+  const auto& origin = pm.vertex_origin;
+  auto find = [&parent, &origin](uint32_t v) {
     while (parent[v] != v) {
       parent[v] = parent[parent[v]];
       v = parent[v];
     }
-    return v;
+    return origin.empty() ? v : origin[v];
   };
   Mesh out;
   std::vector<uint32_t> remap(base.positions.size(), kUnset);

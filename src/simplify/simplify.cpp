@@ -35,8 +35,8 @@ struct QueueEntry {
 
 class Simplifier {
  public:
-  Simplifier(const Mesh& mesh, const SimplifyOptions& options)
-      : options_(options), positions_(mesh.positions), conn_(build_connectivity(mesh.triangles, mesh.positions.size())),
+  Simplifier(const Mesh& mesh, const SimplifyOptions& options, std::vector<uint8_t> locked)
+      : options_(options), locked_(std::move(locked)), positions_(mesh.positions), conn_(build_connectivity(mesh.triangles, mesh.positions.size())),
         boxes_(mesh.triangles.size()), version_(conn_.twin.size(), 0), dirty_(conn_.twin.size(), 0) {
     // The queue is ordered by the bound at the paper's height (§5.2), which is cheap; the collapse
     // itself, when chosen, re-evaluates with the height that minimises the bound directly, which
@@ -54,6 +54,7 @@ class Simplifier {
   void touch_around(uint32_t v);
 
   SimplifyOptions options_;
+  std::vector<uint8_t> locked_;
   CollapseOptions eval_options_, final_options_;
   std::vector<Vec3> positions_;
   Connectivity conn_;
@@ -70,7 +71,7 @@ void Simplifier::evaluate_and_push(uint32_t h) {
   ++version_[h];
   dirty_[h] = 0;
   ++evaluations_;
-  CollapseEvaluation ev = evaluate_collapse({&conn_, &positions_, &boxes_}, h, eval_options_);
+  CollapseEvaluation ev = evaluate_collapse({&conn_, &positions_, &boxes_, &locked_}, h, eval_options_);
   // Edges that cannot be collapsed now stay in the queue at infinite cost: if a later collapse
   // nearby marks them dirty, they are looked at again once everything finite has gone.
   queue_.push({ev.ok() ? ev.bound : std::numeric_limits<double>::infinity(), h, version_[h]});
@@ -139,7 +140,7 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
     // The entry is clean, so its cost is current; the evaluation itself (position, boxes) is not
     // stored per edge, so it is recomputed for the collapse (counted apart from the evaluations).
     ++final_evaluations_;
-    CollapseEvaluation ev = evaluate_collapse({&conn_, &positions_, &boxes_}, h, final_options_);
+    CollapseEvaluation ev = evaluate_collapse({&conn_, &positions_, &boxes_, &locked_}, h, final_options_);
     if (!ev.ok()) throw std::logic_error("a clean edge's evaluation changed without a nearby collapse");
     if (std::max(bound_, ev.bound) > options_.max_error) {
       result.stop = StopReason::ErrorLimit;
@@ -164,9 +165,13 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
 
 SimplifyResult simplify(const Mesh& input, const SimplifyOptions& options) {
   Mesh mesh = input;
-  make_manifold(mesh);  // the paper's split into manifold surfaces (§8); see mesh/split.h
-  Simplifier s(mesh, options);
-  return s.run(mesh);
+  // The paper's split into manifold surfaces (§8); see mesh/split.h. Going beyond it, the
+  // junction vertices are locked so that the pieces stay joined there.
+  SplitStats split = make_manifold(mesh);
+  Simplifier s(mesh, options, std::move(split.junction));
+  SimplifyResult r = s.run(mesh);
+  r.pm.vertex_origin = std::move(split.origin);
+  return r;
 }
 
 }  // namespace boundlod
