@@ -18,6 +18,7 @@
 #include "geom/lp.h"
 
 #include <algorithm>
+#include <vector>
 #include <cassert>
 #include <cmath>
 #include <cstring>
@@ -465,14 +466,19 @@ MinimaxResult minimize_max_abs_affine(const double* m, const double* b, int n, u
 
 MinimaxResult minimize_max_abs_affine_envelope(const double* m, const double* b, int n) {
   MinimaxResult result;
-  if (n < 0 || 2 * n > kLpMaxConstraints) {
+  if (n < 0) {
     result.status = LpStatus::TooManyConstraints;
     return result;
   }
   struct Line {
     double slope, intercept;
   };
-  Line lines[kLpMaxConstraints];
+  // Reused per thread: the overlay of a large neighbourhood can have hundreds of cell vertices,
+  // more than the LP's fixed arrays hold, and this runs once per evaluation.
+  thread_local std::vector<Line> line_buffer, hull_buffer;
+  line_buffer.resize(2 * static_cast<size_t>(n));
+  hull_buffer.resize(2 * static_cast<size_t>(n));
+  Line* lines = line_buffer.data();
   int count = 0;
   for (int k = 0; k < n; ++k) {
     lines[count++] = {m[k], b[k]};
@@ -493,7 +499,7 @@ MinimaxResult minimize_max_abs_affine_envelope(const double* m, const double* b,
   // Upper envelope (convex-hull trick): l2 between l1 and l3 (slopes s1 < s2 < s3) is hidden
   // when l1 and l3 meet at or left of where l1 and l2 meet:
   //   (c1 - c3) / (s3 - s1) <= (c1 - c2) / (s2 - s1)  <=>  (c1 - c3)(s2 - s1) <= (c1 - c2)(s3 - s1).
-  Line hull[kLpMaxConstraints];
+  Line* hull = hull_buffer.data();
   int h = 0;
   for (int i = 0; i < count; ++i) {
     if (h > 0 && hull[h - 1].slope == lines[i].slope) continue;  // lower line of equal slope

@@ -15,9 +15,9 @@ double minimise_incremental(const std::vector<CellPoint>& points, Vec3 d) {
     b.push_back(dot(p.base, d));
   }
   const int n = static_cast<int>(m.size());
-  geom::MinimaxResult r = geom::minimize_max_abs_affine(m.data(), b.data(), n);
-  // Very large overlays exceed the LP's fixed arrays: the exact envelope walk has no limit.
-  if (r.status == geom::LpStatus::TooManyConstraints) r = geom::minimize_max_abs_affine_envelope(m.data(), b.data(), n);
+  // The exact upper-envelope walk of §5.2's Figure 7 (the LP in (t, z) gives the same t; tests
+  // cross-check them), faster and without the LP's size limit.
+  geom::MinimaxResult r = geom::minimize_max_abs_affine_envelope(m.data(), b.data(), n);
   return r.status == geom::LpStatus::Optimal ? r.t : std::nan("");
 }
 

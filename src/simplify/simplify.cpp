@@ -37,7 +37,8 @@ class Simplifier {
  public:
   Simplifier(const Mesh& mesh, const SimplifyOptions& options, std::vector<uint8_t> locked)
       : options_(options), locked_(std::move(locked)), positions_(mesh.positions), conn_(build_connectivity(mesh.triangles, mesh.positions.size())),
-        boxes_(mesh.triangles.size()), version_(conn_.twin.size(), 0), dirty_(conn_.twin.size(), 0) {
+        boxes_(mesh.triangles.size()), version_(conn_.twin.size(), 0), dirty_(conn_.twin.size(), 0),
+        cost_(conn_.twin.size(), std::numeric_limits<double>::infinity()) {
     // The queue is ordered by the bound at the paper's height (§5.2), which is cheap; the collapse
     // itself, when chosen, re-evaluates with the height that minimises the bound directly, which
     // can only lower it (minimise_box_bound never returns a worse height).
@@ -52,6 +53,7 @@ class Simplifier {
   void evaluate_and_push(uint32_t h);
   void collapse(uint32_t h, const CollapseEvaluation& ev, SimplifyResult& result);
   void touch_around(uint32_t v);
+  void mark_dirty(uint32_t h);
 
   SimplifyOptions options_;
   std::vector<uint8_t> locked_;
@@ -61,6 +63,7 @@ class Simplifier {
   std::vector<Box> boxes_;
   std::vector<uint32_t> version_;  // per half-edge: bumps whenever its queue entry goes stale
   std::vector<uint8_t> dirty_;     // lazy strategy: needs re-evaluation before use
+  std::vector<double> cost_;       // last evaluated bound per half-edge (infinity: not collapsible)
   std::priority_queue<QueueEntry> queue_;
   std::vector<uint32_t> affected_, ring_;
   uint64_t evaluations_ = 0, final_evaluations_ = 0;
@@ -74,7 +77,18 @@ void Simplifier::evaluate_and_push(uint32_t h) {
   CollapseEvaluation ev = evaluate_collapse({&conn_, &positions_, &boxes_, &locked_}, h, eval_options_);
   // Edges that cannot be collapsed now stay in the queue at infinite cost: if a later collapse
   // nearby marks them dirty, they are looked at again once everything finite has gone.
-  queue_.push({ev.ok() ? ev.bound : std::numeric_limits<double>::infinity(), h, version_[h]});
+  cost_[h] = ev.ok() ? ev.bound : std::numeric_limits<double>::infinity();
+  queue_.push({cost_[h], h, version_[h]});
+}
+
+// §7.1: the edge keeps its last known cost in the queue but must be re-evaluated before use. A
+// fresh entry is pushed because the old one may already have been popped and dropped (an edge
+// that was not collapsible when it last reached the top).
+void Simplifier::mark_dirty(uint32_t h) {
+  if (dirty_[h]) return;
+  dirty_[h] = 1;
+  ++version_[h];
+  queue_.push({cost_[h], h, version_[h]});
 }
 
 // Edges whose neighbourhood includes a triangle at v: every edge at v or at one of its neighbours.
@@ -111,7 +125,7 @@ void Simplifier::collapse(uint32_t h, const CollapseEvaluation& ev, SimplifyResu
     if (options_.strategy == Strategy::Complete) {
       evaluate_and_push(e);
     } else {
-      dirty_[e] = 1;
+      mark_dirty(e);
     }
   }
 }
