@@ -11,6 +11,9 @@ double minimise_incremental(const std::vector<CellPoint>& points, Vec3 d) {
   m.reserve(points.size());
   b.reserve(points.size());
   for (const CellPoint& p : points) {
+    // Ring vertices (no deviation) and the rounding copies of a crossing add nothing to the
+    // height search; the boxes still see every point.
+    if (!p.representative || (p.slope == 0 && p.base == Vec3{0, 0, 0})) continue;
     m.push_back(p.slope);
     b.push_back(dot(p.base, d));
   }

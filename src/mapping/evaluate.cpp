@@ -88,7 +88,8 @@ Reject prepare(const MeshView& mesh, uint32_t h, Local& L, bool& used_lp) {
     L.pos[i] = (*mesh.positions)[L.nb.global(i)];
     maxabs = std::max({maxabs, std::fabs(L.pos[i].x), std::fabs(L.pos[i].y), std::fabs(L.pos[i].z)});
   }
-  std::vector<Vec3> normals;
+  thread_local std::vector<Vec3> normals;
+  normals.clear();
   for (const auto& t : L.nb.old_tris) normals.push_back(cross(L.pos[t[1]] - L.pos[t[0]], L.pos[t[2]] - L.pos[t[0]]));
   auto frame = find_projection(normals, L.pos[0]);
   if (!frame) return Reject::NoFoldFreeDirection;
@@ -119,7 +120,7 @@ bool evaluate_position(const Local& L, Vec2 p, const CollapseOptions& options, C
   const Vec3 d = L.frame.d;
   double t = minimise_incremental(points, d);
   if (!std::isfinite(t)) return false;
-  BoxConstraints boxes;
+  thread_local BoxConstraints boxes;
   boxes.build(points, L.old_boxes, L.nb.ring_size());
   if (options.height == HeightRule::MinBoxBound) {
     // The point of type "g in an old triangle" has slope 1: D_g(t) = base + t·d, so g touches the
@@ -140,12 +141,16 @@ bool evaluate_position(const Local& L, Vec2 p, const CollapseOptions& options, C
 
 CollapseEvaluation evaluate_collapse(const MeshView& mesh, uint32_t h, const CollapseOptions& options) {
   CollapseEvaluation result;
-  Local L;
+  // Scratch reused across evaluations on this thread (evaluation is the hot path: §7.1).
+  thread_local Local L;
+  L.pos.clear();
+  L.q.clear();
+  L.old_boxes.clear();
   result.reason = prepare(mesh, h, L, result.used_lp_direction);
   if (!result.ok()) return result;
   Vec2 hint;
   const bool use_hint = options.quadric_hint && quadric_hint(L, hint);
-  std::vector<PlacementCandidate> candidates;
+  thread_local std::vector<PlacementCandidate> candidates;
   const Vec2* ring_q = L.q.data() + 2;
   place_in_kernel(L.q[0], L.q[1], ring_q, L.nb.ring_size(), use_hint, hint, options.try_all_candidates, candidates);
   if (candidates.empty()) {
@@ -154,7 +159,7 @@ CollapseEvaluation evaluate_collapse(const MeshView& mesh, uint32_t h, const Col
   }
   bool any = false;
   CollapseEvaluation trial;
-  std::vector<CellPoint> points;
+  thread_local std::vector<CellPoint> points;
   for (const PlacementCandidate& cand : candidates) {
     if (!evaluate_position(L, cand.p, options, trial, points)) continue;
     if (!any || trial.bound < result.bound) {

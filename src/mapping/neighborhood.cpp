@@ -5,14 +5,21 @@
 namespace boundlod {
 
 bool gather_interior_neighborhood(const Connectivity& c, uint32_t h, EdgeNeighborhood& out) {
-  out = EdgeNeighborhood{};
+  out.ring.clear();
+  out.old_tris.clear();
+  out.old_tri_ids.clear();
+  out.new_tri_ids.clear();
+  out.fan_a.clear();
+  out.fan_b.clear();
   out.a = c.origin(h);
   out.b = c.target(h);
   const uint32_t th = c.twin[h];
   if (th == kNone) return false;
   // ccw around a from a→b: targets b, c, ..., d; then ccw around b from b→a: a, d, ..., c.
   // The polygon is c ... d (a's side) followed by the vertices strictly between d and c (b's side).
-  std::vector<uint32_t> around_a, around_b;  // outgoing half-edges
+  thread_local std::vector<uint32_t> around_a, around_b;  // outgoing half-edges
+  around_a.clear();
+  around_b.clear();
   for (uint32_t g = h;;) {
     around_a.push_back(g);
     g = c.ccw_next(g);
@@ -30,7 +37,8 @@ bool gather_interior_neighborhood(const Connectivity& c, uint32_t h, EdgeNeighbo
   for (size_t i = 1; i < around_a.size(); ++i) out.ring.push_back(c.target(around_a[i]));
   for (size_t i = 2; i + 1 < around_b.size(); ++i) out.ring.push_back(c.target(around_b[i]));
   // A vertex twice on the ring means the neighbourhood is not a disc.
-  std::vector<uint32_t> sorted = out.ring;
+  thread_local std::vector<uint32_t> sorted;
+  sorted = out.ring;
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return false;
 

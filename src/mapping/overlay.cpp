@@ -132,6 +132,15 @@ void crossing_interval(Vec2 p0, Vec2 p1, Vec2 n0, Vec2 n1, double& lo, double& h
   hi = std::min(1.0, s_hi);
 }
 
+// True when segments p0p1 and n0n1 certainly do not cross: the ends of one lie strictly on the
+// same side of the other's line (exact signs from orient2d).
+bool certainly_apart(Vec2 p0, Vec2 p1, Vec2 n0, Vec2 n1) {
+  Sign a = geom::orient2d(n0, n1, p0), b = geom::orient2d(n0, n1, p1);
+  if (a != Sign::Uncertain && a == b) return true;
+  Sign c = geom::orient2d(p0, p1, n0), d = geom::orient2d(p0, p1, n1);
+  return c != Sign::Uncertain && c == d;
+}
+
 // Old interior edges: every edge of an old triangle that has a or b as an endpoint, with the
 // (one or two) old triangles on it.
 struct OldEdge {
@@ -155,25 +164,29 @@ void collect_old_edges(const EdgeNeighborhood& nb, std::vector<OldEdge>& edges) 
 
 void add_crossings(const OverlayInput& in, std::vector<CellPoint>& out) {
   const int m = in.nb->ring_size();
-  std::vector<OldEdge> edges;
+  thread_local std::vector<OldEdge> edges;
   collect_old_edges(*in.nb, edges);
   for (const OldEdge& e : edges) {
     const Vec2 q0 = in.local_q[e.x0], q1 = in.local_q[e.x1];
     for (int j = 0; j < m; ++j) {
       const int w = 2 + j;  // new edge g – ring[j]
       if (e.x0 == w || e.x1 == w) continue;  // they meet at the ring vertex, already a cell vertex
+      // Cheap rejection first: both ends of one segment certainly on the same side of the other.
+      if (certainly_apart(q0, q1, in.p, in.local_q[w])) continue;
       double lo, hi, rlo, rhi;
       crossing_interval(q0, q1, in.p, in.local_q[w], lo, hi);
       if (lo > hi) continue;
       crossing_interval(in.p, in.local_q[w], q0, q1, rlo, rhi);
       if (rlo > rhi) continue;
+      bool first = true;
       for (double s : {lo, hi}) {
         Vec2 x = q0 + s * (q1 - q0);
         Vec3 o = in.local_pos[e.x0] + s * (in.local_pos[e.x1] - in.local_pos[e.x0]);
         for (int nj : {(j + m - 1) % m, j}) {
           double slope;
           Vec3 n0 = new_surface(in, nj, x, slope);
-          out.push_back({x, n0 - o, slope, e.tris, bit(nj)});
+          out.push_back({x, n0 - o, slope, e.tris, bit(nj), false, first});
+          first = false;
         }
         if (lo == hi) break;
       }

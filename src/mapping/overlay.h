@@ -29,6 +29,10 @@ struct CellPoint {
   uint64_t old_mask;  // bit i: old_tris[i] touches this point
   uint64_t new_mask;  // bit j: new triangle j touches this point
   bool generated = false;  // the point is g itself (slope 1)
+  // One point per place: the copies of a crossing (both ends of its interval, both new
+  // triangles) differ only by rounding, so the height search (a heuristic: any height gives a
+  // valid bound through the boxes) looks at one of them; the boxes use them all.
+  bool representative = true;
 };
 
 struct OverlayInput {

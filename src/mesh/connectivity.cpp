@@ -106,7 +106,9 @@ bool link_condition(const Connectivity& c, uint32_t h) {
   // common neighbour that is not in the edge's link.
   if (!border_edge && a_border && b_border) return false;
   // Neighbours of a (including the far end of its last border edge).
-  std::vector<uint32_t> na, nb;
+  thread_local std::vector<uint32_t> na, nb;
+  na.clear();
+  nb.clear();
   auto neighbours = [&c](uint32_t v, std::vector<uint32_t>& out) {
     uint32_t start = c.vertex_he[v], g = start, last = kNone;
     do {
