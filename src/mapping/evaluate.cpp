@@ -16,7 +16,6 @@ const char* reject_name(Reject r) {
     case Reject::None: return "collapsible";
     case Reject::LinkCondition: return "link condition";
     case Reject::Locked: return "locked vertex";
-    case Reject::BorderNotHandled: return "border case not handled";
     case Reject::TooLarge: return "neighbourhood too large";
     case Reject::NoFoldFreeDirection: return "no fold-free direction";
     case Reject::FoldedProjection: return "folded projection";
@@ -36,7 +35,8 @@ struct Local {
   std::vector<Vec2> q;
   std::vector<Box> old_boxes;
   ProjectionFrame frame;
-  double slack = 0, extent = 0;
+  double slack = 0, extent = 0, maxabs = 0;
+  bool a_border = false, b_border = false;
 };
 
 // The minimiser of the sum of squared distances to the planes of the old triangles (a
@@ -73,14 +73,23 @@ bool quadric_hint(const Local& L, Vec2& out) {
   return true;
 }
 
+// How g relates to the border (§5.4). Interior: g is free. One end on the border: g is pinned
+// on it (the border is not moved). A border edge: g is pinned on one end and the other end slides
+// along the border onto g's new border edge by arc length (Bajaj & Schikore's length-
+// parameterised mapping of the border chain).
+struct BorderPlan {
+  int fixed = -1;  // local vertex g sits on
+  int moved = -1;  // local vertex moved along the border
+};
+
 Reject prepare(const MeshView& mesh, uint32_t h, Local& L, bool& used_lp) {
   const Connectivity& c = *mesh.conn;
   if (mesh.locked && ((*mesh.locked)[c.origin(h)] || (*mesh.locked)[c.target(h)])) return Reject::Locked;
   if (!link_condition(c, h)) return Reject::LinkCondition;
-  if (c.is_border_edge(h) || c.is_border_vertex(c.origin(h)) || c.is_border_vertex(c.target(h)))
-    return Reject::BorderNotHandled;
-  if (!gather_interior_neighborhood(c, h, L.nb)) return Reject::LinkCondition;
+  if (!gather_neighborhood(c, h, L.nb)) return Reject::LinkCondition;
   if (static_cast<int>(L.nb.old_tris.size()) > kMaxNeighborhoodTriangles) return Reject::TooLarge;
+  L.a_border = c.is_border_vertex(L.nb.a);
+  L.b_border = c.is_border_vertex(L.nb.b);
   const int nv = 2 + L.nb.ring_size();
   L.pos.resize(nv);
   double maxabs = 0;
@@ -88,6 +97,8 @@ Reject prepare(const MeshView& mesh, uint32_t h, Local& L, bool& used_lp) {
     L.pos[i] = (*mesh.positions)[L.nb.global(i)];
     maxabs = std::max({maxabs, std::fabs(L.pos[i].x), std::fabs(L.pos[i].y), std::fabs(L.pos[i].z)});
   }
+  L.maxabs = maxabs;
+  for (uint32_t t : L.nb.old_tri_ids) L.old_boxes.push_back((*mesh.boxes)[t]);
   thread_local std::vector<Vec3> normals;
   normals.clear();
   for (const auto& t : L.nb.old_tris) normals.push_back(cross(L.pos[t[1]] - L.pos[t[0]], L.pos[t[2]] - L.pos[t[0]]));
@@ -95,36 +106,66 @@ Reject prepare(const MeshView& mesh, uint32_t h, Local& L, bool& used_lp) {
   if (!frame) return Reject::NoFoldFreeDirection;
   L.frame = *frame;
   used_lp = frame->margin < kGoodProjectionMargin;
+  return Reject::None;
+}
+
+// Projects the neighbourhood with the frame's origin at `origin_local` (a pinned g then sits at
+// exactly (0, 0) and lifts back to exactly its vertex) and checks the old projection (§4.1, §4.3).
+Reject project_old(Local& L, int origin_local) {
+  L.frame.origin = L.pos[origin_local];
+  const int nv = 2 + L.nb.ring_size();
   L.q.resize(nv);
   L.extent = 0;
   for (int i = 0; i < nv; ++i) {
     L.q[i] = project(L.frame, L.pos[i]);
     L.extent = std::max(L.extent, length(L.pos[i] - L.frame.origin));
   }
-  L.slack = kRelativeSlack * L.extent + kAbsoluteSlack * maxabs;
+  L.slack = kRelativeSlack * L.extent + kAbsoluteSlack * L.maxabs;
   // Lemma A.3 decided exactly on the projected points: every old triangle positively oriented.
   if (!all_positive(L.nb.old_tris, L.q.data())) return Reject::FoldedProjection;
-  // Lemma A.4: fans of a and b cover the angle space once.
-  if (!covers_once(fan_angle_sum(L.nb.old_tris, L.nb.fan_a, 0, L.q.data())) ||
-      !covers_once(fan_angle_sum(L.nb.old_tris, L.nb.fan_b, 1, L.q.data())))
+  // Lemma A.4: the fans of a and b cover their angle space once (open fans at a border).
+  if (!fan_ok(fan_angle_sum(L.nb.old_tris, L.nb.fan_a, 0, L.q.data()), !L.a_border) ||
+      !fan_ok(fan_angle_sum(L.nb.old_tris, L.nb.fan_b, 1, L.q.data()), !L.b_border))
     return Reject::NotOneToOne;
-  for (uint32_t t : L.nb.old_tri_ids) L.old_boxes.push_back((*mesh.boxes)[t]);
   return Reject::None;
 }
 
+// §5.4 for a border edge: old vertex `moved` slides onto g's new border edge at its arc-length
+// position along the old chain. The old mesh with that vertex moved must still be a valid
+// (positively oriented, non-overlapping) triangulation: it is the planar map of the collapse.
+bool slide_along_border(Local& L, const BorderPlan& plan) {
+  const int m = L.nb.ring_size();
+  // keep a: chain a → b → ring[0] becomes a → ring[0]; keep b: ring[m−1] → a → b becomes
+  // ring[m−1] → b.
+  const int from = plan.fixed == 0 ? 0 : 2 + m - 1;
+  const int to = plan.fixed == 0 ? 2 : 1;
+  const int mid = plan.moved;
+  const double l0 = length(L.pos[mid] - L.pos[from]), l1 = length(L.pos[to] - L.pos[mid]);
+  if (!(l0 + l1 > 0)) return false;
+  const double s = l0 / (l0 + l1);
+  L.q[mid] = L.q[from] + s * (L.q[to] - L.q[from]);
+  if (!all_positive(L.nb.old_tris, L.q.data())) return false;
+  return fan_ok(fan_angle_sum(L.nb.old_tris, L.nb.fan_a, 0, L.q.data()), !L.a_border) &&
+         fan_ok(fan_angle_sum(L.nb.old_tris, L.nb.fan_b, 1, L.q.data()), !L.b_border);
+}
+
 // Overlay, height and boxes for one planar position; returns false on numerical doubt.
-bool evaluate_position(const Local& L, Vec2 p, const CollapseOptions& options, CollapseEvaluation& out,
-                       std::vector<CellPoint>& points) {
-  OverlayInput in{&L.nb, &L.frame, L.pos.data(), L.q.data(), p};
+bool evaluate_position(const Local& L, Vec2 p, const BorderPlan& plan, const CollapseOptions& options,
+                       CollapseEvaluation& out, std::vector<CellPoint>& points) {
+  OverlayInput in{&L.nb, &L.frame, L.pos.data(), L.q.data(), p, plan.fixed, plan.moved, -1};
+  if (plan.moved >= 0) in.moved_new_tri = plan.fixed == 0 ? 0 : L.nb.new_count() - 1;
   if (!build_overlay(in, points)) return false;
   const Vec3 d = L.frame.d;
-  double t = minimise_incremental(points, d);
-  if (!std::isfinite(t)) return false;
+  double t = 0;  // a pinned g stays on its vertex: the frame's origin
+  if (plan.fixed < 0) {
+    t = minimise_incremental(points, d);
+    if (!std::isfinite(t)) return false;
+  }
   thread_local BoxConstraints boxes;
-  boxes.build(points, L.old_boxes, L.nb.ring_size());
-  if (options.height == HeightRule::MinBoxBound) {
-    // The point of type "g in an old triangle" has slope 1: D_g(t) = base + t·d, so g touches the
-    // old surface at t = −base·d.
+  boxes.build(points, L.old_boxes, L.nb.new_count());
+  if (plan.fixed < 0 && options.height == HeightRule::MinBoxBound) {
+    // The point "g in an old triangle" has slope 1: D_g(t) = base + t·d, so g touches the old
+    // surface at t = −base·d.
     double t_ground = t;
     for (const CellPoint& cp : points)
       if (cp.generated) t_ground = -dot(cp.base, d);
@@ -132,15 +173,59 @@ bool evaluate_position(const Local& L, Vec2 p, const CollapseOptions& options, C
   }
   out.bound = boxes.boxes_at(d, t, L.slack, out.new_boxes);
   out.incremental = incremental_deviation(points, d, t);
-  out.position = lift(L.frame, p, t);
+  out.position = plan.fixed >= 0 ? L.pos[plan.fixed] : lift(L.frame, p, t);
   out.planar = p;
   return std::isfinite(out.bound);
+}
+
+// Keeps `trial` in `best` if it is the first or has a smaller bound.
+void keep_better(const CollapseEvaluation& trial, Candidate kind, const CollapseOptions& options,
+                 const std::vector<CellPoint>& points, bool& any, CollapseEvaluation& best) {
+  if (any && !(trial.bound < best.bound)) return;
+  if (options.record_overlay) *options.record_overlay = points;
+  best.position = trial.position;
+  best.planar = trial.planar;
+  best.incremental = trial.incremental;
+  best.bound = trial.bound;
+  best.new_boxes = trial.new_boxes;
+  best.candidate = kind;
+  any = true;
+}
+
+// §5.4: g pinned on one end (and, for a border edge, the other end sliding along the border).
+void evaluate_border(Local& L, bool border_edge, const CollapseOptions& options, CollapseEvaluation& result,
+                     bool& any) {
+  thread_local std::vector<CellPoint> points;
+  CollapseEvaluation trial;
+  std::vector<BorderPlan> plans;
+  if (border_edge) plans = {{0, 1}, {1, 0}};
+  else plans = {{L.a_border ? 0 : 1, -1}};
+  for (const BorderPlan& plan : plans) {
+    if (project_old(L, plan.fixed) != Reject::None) continue;
+    if (plan.moved >= 0 && !slide_along_border(L, plan)) continue;
+    const Vec2 p = L.q[plan.fixed];
+    if (!new_fan_valid(p, L.q.data() + 2, L.nb.ring_size(), L.nb.closed)) continue;
+    if (!evaluate_position(L, p, plan, options, trial, points)) continue;
+    const bool better = !any || trial.bound < result.bound;
+    keep_better(trial, plan.fixed == 0 ? Candidate::KeepA : Candidate::KeepB, options, points, any, result);
+    if (better) {
+      result.direction = L.frame.d;
+      result.origin = L.frame.origin;
+      result.moved = plan.moved;
+      if (plan.moved >= 0) result.moved_to = L.q[plan.moved];
+    }
+  }
 }
 
 }  // namespace
 
 CollapseEvaluation evaluate_collapse(const MeshView& mesh, uint32_t h, const CollapseOptions& options) {
   CollapseEvaluation result;
+  const Connectivity& c = *mesh.conn;
+  // An interior edge with one end on the border collapses onto that end; orient h so that the
+  // border end is a (the kept vertex of collapse_edge).
+  if (!c.is_border_edge(h) && !c.is_border_vertex(c.origin(h)) && c.is_border_vertex(c.target(h))) h = c.twin[h];
+  result.collapse_he = h;
   // Scratch reused across evaluations on this thread (evaluation is the hot path: §7.1).
   thread_local Local L;
   L.pos.clear();
@@ -148,6 +233,14 @@ CollapseEvaluation evaluate_collapse(const MeshView& mesh, uint32_t h, const Col
   L.old_boxes.clear();
   result.reason = prepare(mesh, h, L, result.used_lp_direction);
   if (!result.ok()) return result;
+  bool any = false;
+  if (L.a_border || L.b_border) {
+    evaluate_border(L, c.is_border_edge(h), options, result, any);
+    if (!any) result.reason = Reject::EmptyKernel;
+    else result.new_tri_ids = L.nb.new_tri_ids;
+    return result;
+  }
+  if ((result.reason = project_old(L, 0)) != Reject::None) return result;
   Vec2 hint;
   const bool use_hint = options.quadric_hint && quadric_hint(L, hint);
   thread_local std::vector<PlacementCandidate> candidates;
@@ -157,21 +250,11 @@ CollapseEvaluation evaluate_collapse(const MeshView& mesh, uint32_t h, const Col
     result.reason = Reject::EmptyKernel;
     return result;
   }
-  bool any = false;
   CollapseEvaluation trial;
   thread_local std::vector<CellPoint> points;
   for (const PlacementCandidate& cand : candidates) {
-    if (!evaluate_position(L, cand.p, options, trial, points)) continue;
-    if (!any || trial.bound < result.bound) {
-      if (options.record_overlay) *options.record_overlay = points;
-      result.position = trial.position;
-      result.planar = trial.planar;
-      result.incremental = trial.incremental;
-      result.bound = trial.bound;
-      result.new_boxes = trial.new_boxes;
-      result.candidate = cand.kind;
-      any = true;
-    }
+    if (!evaluate_position(L, cand.p, BorderPlan{}, options, trial, points)) continue;
+    keep_better(trial, cand.kind, options, points, any, result);
   }
   if (!any) {
     result.reason = Reject::Uncertain;
@@ -179,6 +262,7 @@ CollapseEvaluation evaluate_collapse(const MeshView& mesh, uint32_t h, const Col
   }
   result.new_tri_ids = L.nb.new_tri_ids;
   result.direction = L.frame.d;
+  result.origin = L.frame.origin;
   return result;
 }
 

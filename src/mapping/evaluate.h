@@ -19,7 +19,6 @@ enum class Reject {
   None,
   LinkCondition,        // would change the topology (Dey et al.)
   Locked,               // an end is a locked vertex (a junction of non-manifold input)
-  BorderNotHandled,     // touches a border (§5.4 comes with the border mapping)
   TooLarge,             // neighbourhood beyond kMaxNeighborhoodTriangles
   NoFoldFreeDirection,  // §4.1: no direction within 90° of every normal (with margin)
   FoldedProjection,     // a projected old triangle is not certainly positive
@@ -53,9 +52,13 @@ struct MeshView {
 struct CollapseEvaluation {
   Reject reason = Reject::None;
   bool ok() const { return reason == Reject::None; }
+  uint32_t collapse_he = 0;           // the half-edge to collapse (its origin survives)
   Vec3 position;                      // the generated vertex
-  Vec3 direction;                     // the projection direction d (the frame is make_frame(a, d))
+  Vec3 direction;                     // the projection direction d
+  Vec3 origin;                        // the frame is make_frame(origin, d)
   Vec2 planar;                        // the generated vertex's planar position p
+  int moved = -1;                     // §5.4: 0 (a) or 1 (b) slid along the border, or −1
+  Vec2 moved_to;                      // its planar image
   double incremental = 0;             // max deviation between the old and new neighbourhoods
   double bound = 0;                   // largest box bound among the new triangles
   std::vector<uint32_t> new_tri_ids;  // the triangles that survive, in the neighbourhood's order

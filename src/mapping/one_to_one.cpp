@@ -41,9 +41,17 @@ bool covers_once(double angle_sum) {
   return angle_sum > std::numbers::pi && angle_sum < 3 * std::numbers::pi;
 }
 
-bool new_fan_valid(Vec2 p, const Vec2* ring_q, int m) {
+bool fan_ok(double angle_sum, bool closed) {
+  if (closed) return covers_once(angle_sum);
+  // Every angle is in (0, π); rounding is ~1e-15, far inside the margin kept from 2π.
+  return angle_sum > 0 && angle_sum < 2 * std::numbers::pi - 1e-9;
+}
+
+bool new_fan_valid(Vec2 p, const Vec2* ring_q, int m, bool closed) {
   double sum = 0;
-  for (int j = 0; j < m; ++j) {
+  const int n = closed ? m : m - 1;
+  if (n < 1) return false;
+  for (int j = 0; j < n; ++j) {
     Vec2 w0 = ring_q[j], w1 = ring_q[(j + 1) % m];
     // Positive orientation of (p, w_j, w_j+1) for every j is exactly "p strictly inside the
     // kernel" (§4.2.1): p is to the left of every polygon edge.
@@ -52,7 +60,7 @@ bool new_fan_valid(Vec2 p, const Vec2* ring_q, int m) {
     Vec2 x = w0 - p, y = w1 - p;
     sum += std::atan2(cross(x, y), dot(x, y));
   }
-  return covers_once(sum);
+  return fan_ok(sum, closed);
 }
 
 }  // namespace boundlod

@@ -28,7 +28,12 @@ double fan_angle_sum(const std::vector<std::array<int, 3>>& tris, const std::vec
 // True iff the sum is 2π (covers once) rather than a multiple 2πk, k ≥ 2.
 bool covers_once(double angle_sum);
 
-// The new fan (p, ring[j], ring[j+1]): positively oriented, well-shaped, covering once.
-bool new_fan_valid(Vec2 p, const Vec2* ring_q, int m);
+// A fan around a vertex covers its angle space without overlap: 2π for a closed fan (interior
+// vertex), certainly less than 2π for an open one (border vertex, §5.4).
+bool fan_ok(double angle_sum, bool closed);
+
+// The new fan (p, ring[j], ring[j+1]) — j < m for a closed ring, j < m − 1 for an open one:
+// positively oriented, well-shaped, not overlapping itself.
+bool new_fan_valid(Vec2 p, const Vec2* ring_q, int m, bool closed = true);
 
 }  // namespace boundlod

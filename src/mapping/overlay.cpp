@@ -25,6 +25,19 @@ NewTri new_tri(const OverlayInput& in, int j) {
   return {2 + j, 2 + (j + 1) % m};
 }
 
+uint64_t bit(int i) { return uint64_t{1} << i; }
+
+// New triangles on both sides of the new edge (g, ring[j]): j − 1 and j, where they exist (an
+// open ring has no triangle before 0 or after m − 2).
+uint64_t new_tris_at_ring(const EdgeNeighborhood& nb, int j) {
+  const int m = nb.ring_size(), n = nb.new_count();
+  uint64_t mask = 0;
+  if (j < n) mask |= bit(j);
+  if (nb.closed) mask |= bit((j + m - 1) % m);
+  else if (j >= 1) mask |= bit(j - 1);
+  return mask;
+}
+
 // Barycentric weights of x in the planar triangle (a, b, c) (extrapolated when x is outside).
 void barycentric(Vec2 a, Vec2 b, Vec2 c, Vec2 x, double w[3]) {
   double area = cross(b - a, c - a);
@@ -56,16 +69,17 @@ bool may_contain(Vec2 a, Vec2 b, Vec2 c, Vec2 x) {
          geom::orient2d(c, a, x) != Sign::Negative;
 }
 
-uint64_t bit(int i) { return uint64_t{1} << i; }
-
 // An old vertex (a or b) lies in some new triangle(s): the new surface there vs. the vertex itself.
 bool add_old_vertex(const OverlayInput& in, int local, uint64_t fan_mask, std::vector<CellPoint>& out) {
-  const int m = in.nb->ring_size();
+  const int n = in.nb->new_count();
   const Vec2 x = in.local_q[local];
   bool found = false;
-  for (int j = 0; j < m; ++j) {
+  for (int j = 0; j < n; ++j) {
     NewTri nt = new_tri(in, j);
-    if (!may_contain(in.p, in.local_q[nt.w0], in.local_q[nt.w1], x)) continue;
+    // A vertex moved onto g's border edge lies on it by construction (up to the rounding of
+    // its arc-length position): it belongs to the triangle of that edge.
+    const bool forced = local == in.moved && j == in.moved_new_tri;
+    if (!forced && !may_contain(in.p, in.local_q[nt.w0], in.local_q[nt.w1], x)) continue;
     double slope;
     Vec3 n0 = new_surface(in, j, x, slope);
     out.push_back({x, n0 - in.local_pos[local], slope, fan_mask, bit(j)});
@@ -76,14 +90,16 @@ bool add_old_vertex(const OverlayInput& in, int local, uint64_t fan_mask, std::v
 
 // g lies in some old triangle(s).
 bool add_generated_vertex(const OverlayInput& in, std::vector<CellPoint>& out) {
-  const int m = in.nb->ring_size();
-  const uint64_t all_new = m == 64 ? ~uint64_t{0} : bit(m) - 1;
+  const int n = in.nb->new_count();
+  const uint64_t all_new = n == 64 ? ~uint64_t{0} : bit(n) - 1;
   bool found = false;
   for (int k = 0; k < static_cast<int>(in.nb->old_tris.size()); ++k) {
     const auto& t = in.nb->old_tris[k];
     if (!may_contain(in.local_q[t[0]], in.local_q[t[1]], in.local_q[t[2]], in.p)) continue;
-    // Barycentric coordinates in a projected needle would amplify rounding past the slack.
-    if (smallest_angle_sine(in.local_q[t[0]], in.local_q[t[1]], in.local_q[t[2]]) < kMinProjectedSine) return false;
+    // Barycentric coordinates in a projected needle would amplify rounding past the slack
+    // (not when g sits on one of its vertices: the weights are then exactly 1, 0, 0).
+    const bool at_vertex = in.fixed >= 0 && (t[0] == in.fixed || t[1] == in.fixed || t[2] == in.fixed);
+    if (!at_vertex && smallest_angle_sine(in.local_q[t[0]], in.local_q[t[1]], in.local_q[t[2]]) < kMinProjectedSine) return false;
     out.push_back({in.p, lift(*in.frame, in.p, 0) - old_surface(in, k, in.p), 1.0, bit(k), all_new, true});
     found = true;
   }
@@ -100,7 +116,7 @@ void add_ring_vertices(const OverlayInput& in, std::vector<CellPoint>& out) {
       const auto& t = in.nb->old_tris[k];
       if (t[0] == local || t[1] == local || t[2] == local) old_mask |= bit(k);
     }
-    const uint64_t new_mask = bit(i) | bit((i + m - 1) % m);
+    const uint64_t new_mask = new_tris_at_ring(*in.nb, i);
     out.push_back({in.local_q[local], {0, 0, 0}, 0.0, old_mask, new_mask});
   }
 }
@@ -167,6 +183,7 @@ void add_crossings(const OverlayInput& in, std::vector<CellPoint>& out) {
   thread_local std::vector<OldEdge> edges;
   collect_old_edges(*in.nb, edges);
   for (const OldEdge& e : edges) {
+    if (e.x0 == in.fixed || e.x1 == in.fixed) continue;  // it meets g at the pinned vertex
     const Vec2 q0 = in.local_q[e.x0], q1 = in.local_q[e.x1];
     for (int j = 0; j < m; ++j) {
       const int w = 2 + j;  // new edge g – ring[j]
@@ -182,7 +199,8 @@ void add_crossings(const OverlayInput& in, std::vector<CellPoint>& out) {
       for (double s : {lo, hi}) {
         Vec2 x = q0 + s * (q1 - q0);
         Vec3 o = in.local_pos[e.x0] + s * (in.local_pos[e.x1] - in.local_pos[e.x0]);
-        for (int nj : {(j + m - 1) % m, j}) {
+        for (uint64_t nm = new_tris_at_ring(*in.nb, j); nm; nm &= nm - 1) {
+          const int nj = __builtin_ctzll(nm);
           double slope;
           Vec3 n0 = new_surface(in, nj, x, slope);
           out.push_back({x, n0 - o, slope, e.tris, bit(nj), false, first});
@@ -202,8 +220,9 @@ bool build_overlay(const OverlayInput& in, std::vector<CellPoint>& out) {
   for (int k : in.nb->fan_a) fan_a |= bit(k);
   for (int k : in.nb->fan_b) fan_b |= bit(k);
   add_ring_vertices(in, out);
-  if (!add_old_vertex(in, 0, fan_a, out)) return false;
-  if (!add_old_vertex(in, 1, fan_b, out)) return false;
+  // A pinned vertex is where g is: the generated vertex's point below stands for it.
+  if (in.fixed != 0 && !add_old_vertex(in, 0, fan_a, out)) return false;
+  if (in.fixed != 1 && !add_old_vertex(in, 1, fan_b, out)) return false;
   if (!add_generated_vertex(in, out)) return false;
   add_crossings(in, out);
   return true;

@@ -39,8 +39,15 @@ struct OverlayInput {
   const EdgeNeighborhood* nb;
   const ProjectionFrame* frame;
   const Vec3* local_pos;   // 3D positions by local vertex number (0 = a, 1 = b, 2 + i = ring[i])
-  const Vec2* local_q;     // their projections
+  const Vec2* local_q;     // their planar images (for a border edge, after the arc-length move)
   Vec2 p;                  // planar position of g
+  // §5.4: g pinned on old vertex `fixed` (0 or 1; −1 when g is free). Old edges at that vertex
+  // meet g there and cross nothing; the vertex itself is g's cell vertex.
+  int fixed = -1;
+  // §5.4, border edge: old vertex `moved` was moved along the border onto g's border edge, which
+  // belongs to new triangle `moved_new_tri` (the arc-length mapping of the border chain).
+  int moved = -1;
+  int moved_new_tri = -1;
 };
 
 // Appends every cell vertex of the overlay to `out`. Returns false if a point could not be

@@ -51,7 +51,7 @@ class Simplifier {
  private:
   uint32_t canonical(uint32_t h) const { return conn_.twin[h] != kNone && conn_.twin[h] < h ? conn_.twin[h] : h; }
   void evaluate_and_push(uint32_t h);
-  void collapse(uint32_t h, const CollapseEvaluation& ev, SimplifyResult& result);
+  void collapse(const CollapseEvaluation& ev, SimplifyResult& result);
   void touch_around(uint32_t v);
   void mark_dirty(uint32_t h);
 
@@ -100,7 +100,8 @@ void Simplifier::touch_around(uint32_t v) {
   }
 }
 
-void Simplifier::collapse(uint32_t h, const CollapseEvaluation& ev, SimplifyResult& result) {
+void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) {
+  const uint32_t h = ev.collapse_he;  // the evaluator orients it: its origin survives
   const uint32_t a = conn_.origin(h), b = conn_.target(h);
   collapse_edge(conn_, h);
   positions_[a] = ev.position;
@@ -161,7 +162,7 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
       break;
     }
     ++version_[h];
-    collapse(h, ev, result);
+    collapse(ev, result);
   }
   if (queue_.empty() && conn_.alive_triangles <= options_.target_triangles) result.stop = StopReason::TargetTriangles;
   if (options_.heavy_checks) {

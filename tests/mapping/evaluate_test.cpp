@@ -66,8 +66,31 @@ struct Stats {
 void check_collapse(const Mesh& mesh, const Connectivity& c, const std::vector<Box>& boxes, uint32_t h,
                     const CollapseEvaluation& ev, const std::vector<CellPoint>& overlay, std::mt19937_64& rng,
                     Stats& stats) {
-  const uint32_t a = c.origin(h), b = c.target(h);
-  ProjectionFrame f = make_frame(mesh.positions[a], ev.direction);
+  (void)h;
+  const uint32_t a = c.origin(ev.collapse_he), b = c.target(ev.collapse_he);
+  ProjectionFrame f = make_frame(ev.origin, ev.direction);
+  // §5.4: on a border edge one end slides along the border; check independently that its image
+  // is on g's border edge at the arc-length fraction of the old chain, then map through it.
+  const uint32_t moved_vertex = ev.moved == 0 ? a : (ev.moved == 1 ? b : kNone);
+  if (moved_vertex != kNone) {
+    const uint32_t kept = moved_vertex == a ? b : a;
+    // The chain kept → moved → next (keep a) or prev → moved → kept (keep b), by border walk.
+    uint32_t other = kNone;
+    if (kept == a) {
+      other = c.target(c.vertex_he[b]);  // b's outgoing border edge b → w_b
+    } else {
+      std::vector<uint32_t> fan;
+      outgoing_halfedges(c, a, fan);
+      other = c.origin(prev_he(fan.back()));  // a's incoming border edge w_a → a
+    }
+    Vec3 pk = mesh.positions[kept], pm = mesh.positions[moved_vertex], po = mesh.positions[other];
+    double l_near = kept == a ? length(pm - pk) : length(pm - po);
+    double l_far = kept == a ? length(po - pm) : length(pk - pm);
+    Vec2 from = kept == a ? project(f, pk) : project(f, po), to = kept == a ? project(f, po) : project(f, pk);
+    Vec2 expect = from + (l_near / (l_near + l_far)) * (to - from);
+    ASSERT_NEAR(ev.moved_to.x, expect.x, 1e-12 * (1 + length(to - from)));
+    ASSERT_NEAR(ev.moved_to.y, expect.y, 1e-12 * (1 + length(to - from)));
+  }
   std::vector<PlanarTri> olds, news;
   std::vector<uint32_t> ring;
   double extent = 0;
@@ -81,7 +104,7 @@ void check_collapse(const Mesh& mesh, const Connectivity& c, const std::vector<B
       for (int k = 0; k < 3; ++k) {
         uint32_t u = c.he_vertex[3 * t + k];
         pt.x[k] = mesh.positions[u];
-        pt.q[k] = project(f, pt.x[k]);
+        pt.q[k] = u == moved_vertex ? ev.moved_to : project(f, pt.x[k]);
         extent = std::max(extent, length(pt.x[k] - mesh.positions[a]));
         bool moved = u == a || u == b;
         nt.x[k] = moved ? ev.position : pt.x[k];
@@ -218,20 +241,14 @@ TEST(Evaluate, PaperHeightRuleAlsoHolds) {
   }
 }
 
-TEST(Evaluate, BorderEdgesAreRejectedCleanly) {
-  Mesh m = make_grid(4);
-  Connectivity c = build_connectivity(m.triangles, m.positions.size());
-  std::vector<Box> boxes(m.triangles.size());
-  MeshView view{&c, &m.positions, &boxes};
-  int border = 0;
-  for (uint32_t h = 0; h < c.twin.size(); ++h) {
-    if (!c.is_border_vertex(c.origin(h)) && !c.is_border_vertex(c.target(h))) continue;
-    CollapseEvaluation ev = evaluate_collapse(view, h, {});
-    EXPECT_FALSE(ev.ok());
-    EXPECT_TRUE(ev.reason == Reject::BorderNotHandled || ev.reason == Reject::LinkCondition);
-    ++border;
-  }
-  EXPECT_GT(border, 0);
+TEST(Evaluate, BorderCollapsesHoldAgainstBruteForce) {
+  // A terrain and a jittered grid: every edge at the border is collapsed either onto its border
+  // end or (a border edge) with the other end sliding along the border (§5.4).
+  Stats s = check_mesh(jitter(make_terrain(14, 0.3, 5), 0.01, 3), true, 8);
+  report("terrain+border", s);
+  Stats g = check_mesh(jitter(make_grid(10), 0.02, 4), true, 9);
+  report("grid+border", g);
+  EXPECT_GT(s.collapsible, s.evaluated / 2);
 }
 
 // A closed fan around the edge (0, 1) with the ring given in the plane z = height(i).
