@@ -85,6 +85,12 @@ void Simplifier::evaluate_and_push(uint32_t h) {
 // fresh entry is pushed because the old one may already have been popped and dropped (an edge
 // that was not collapsible when it last reached the top).
 void Simplifier::mark_dirty(uint32_t h) {
+  // An edge that could not be collapsed has no meaningful queue position: find out now whether
+  // the change made it collapsible (otherwise it would wait behind every finite entry).
+  if (cost_[h] == std::numeric_limits<double>::infinity()) {
+    evaluate_and_push(h);
+    return;
+  }
   if (dirty_[h]) return;
   dirty_[h] = 1;
   ++version_[h];
