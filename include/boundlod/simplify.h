@@ -70,3 +70,20 @@ size_t steps_for_triangles(const ProgressiveMesh& pm, uint32_t triangles);
 double bound_after(const ProgressiveMesh& pm, size_t steps);
 
 }  // namespace boundlod
+
+namespace boundlod {
+
+// Every part of a scene simplified independently (paper §8: the Bronco's 339 parts), in parallel
+// across `threads` cores (0 = all). A triangle target is shared among the parts in proportion to
+// their size; the error limit applies to each part. The scene's bound is the maximum of its parts'.
+struct SceneSimplifyResult {
+  std::vector<SimplifyResult> parts;  // in the scene's order
+  double bound = 0;
+};
+SceneSimplifyResult simplify_scene(const Scene& scene, const SimplifyOptions& options, int threads = 0);
+
+// Merges parts that share at least one exact vertex position into one part (the first part's name
+// and material), so that surfaces split across objects simplify as one surface (--weld-parts).
+Scene weld_touching_parts(const Scene& scene);
+
+}  // namespace boundlod

@@ -20,7 +20,8 @@ struct SimplifyArgs {
   std::string input, output, error, strategy = "lazy";
   uint32_t triangles = 0;
   double ratio = 0;
-  bool json = false, paper_height = false;
+  bool json = false, paper_height = false, weld_parts = false;
+  int threads = 0;
 };
 
 // "--error 0.01" is in model units; "--error 0.5%" is a percentage of the bbox diagonal.
@@ -50,9 +51,10 @@ double diagonal_of(const Mesh& m) {
 
 void run(const SimplifyArgs& args) {
   Scene scene = read_scene(args.input);
-  Mesh mesh = merge_parts(scene);
-  const auto input_triangles = static_cast<uint32_t>(mesh.triangles.size());
-  const double diagonal = diagonal_of(mesh);
+  if (args.weld_parts) scene = weld_touching_parts(scene);
+  const Mesh all = merge_parts(scene);
+  const auto input_triangles = static_cast<uint32_t>(all.triangles.size());
+  const double diagonal = diagonal_of(all);
   SimplifyOptions options;
   options.max_error = parse_error(args.error, diagonal);
   if (args.triangles) options.target_triangles = args.triangles;
@@ -61,31 +63,49 @@ void run(const SimplifyArgs& args) {
   options.paper_height = args.paper_height;
 
   auto t0 = std::chrono::steady_clock::now();
-  SimplifyResult r = simplify(mesh, options);
+  SceneSimplifyResult r = simplify_scene(scene, options, args.threads);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   Scene out;
   out.materials = scene.materials;
-  Part part;
-  part.name = scene.parts.size() == 1 ? scene.parts[0].name : "simplified";
-  part.mesh = extract_steps(r.pm, r.pm.collapses.size());
-  out.parts.push_back(std::move(part));
+  uint32_t triangles = 0;
+  uint64_t evaluations = 0, collapses = 0;
+  StopReason stop = StopReason::TargetTriangles;
+  for (size_t k = 0; k < scene.parts.size(); ++k) {
+    Part part = scene.parts[k];
+    part.mesh = extract_steps(r.parts[k].pm, r.parts[k].pm.collapses.size());
+    part.transform = Part{}.transform;  // read_scene applied it to the positions
+    triangles += r.parts[k].triangles;
+    evaluations += r.parts[k].evaluations;
+    collapses += r.parts[k].collapses;
+    // The scene stopped for the "weakest" reason among its parts.
+    if (r.parts[k].stop != StopReason::TargetTriangles) stop = r.parts[k].stop;
+    out.parts.push_back(std::move(part));
+  }
   WriteReport written = write_scene(args.output, out);
   // The file holds float32 positions: the rounding is part of the distance to the input.
   const double bound = r.bound + written.max_rounding;
   const double relative = diagonal > 0 ? bound / diagonal : 0;
   if (args.json) {
-    nlohmann::ordered_json j{{"input_triangles", input_triangles}, {"triangles", r.triangles},
+    nlohmann::ordered_json parts = nlohmann::ordered_json::array();
+    for (size_t k = 0; k < scene.parts.size(); ++k)
+      parts.push_back({{"name", scene.parts[k].name},
+                       {"input_triangles", scene.parts[k].mesh.triangles.size()},
+                       {"triangles", r.parts[k].triangles},
+                       {"bound", r.parts[k].bound + written.max_rounding},
+                       {"stop_reason", stop_reason_name(r.parts[k].stop)}});
+    nlohmann::ordered_json j{{"input_triangles", input_triangles}, {"triangles", triangles},
                              {"bound", bound},                     {"bound_relative", relative},
-                             {"bbox_diagonal", diagonal},          {"stop_reason", stop_reason_name(r.stop)},
-                             {"seconds", seconds},                 {"evaluations", r.evaluations},
-                             {"collapses", r.collapses},           {"output", args.output}};
+                             {"bbox_diagonal", diagonal},          {"stop_reason", stop_reason_name(stop)},
+                             {"seconds", seconds},                 {"evaluations", evaluations},
+                             {"collapses", collapses},             {"output", args.output},
+                             {"parts", parts}};
     fmt::print("{}\n", j.dump(2));
   } else {
-    fmt::print("{} -> {}: {} -> {} triangles in {:.3f} s\n", args.input, args.output, input_triangles, r.triangles,
-               seconds);
+    fmt::print("{} -> {}: {} -> {} triangles in {:.3f} s ({} part{})\n", args.input, args.output, input_triangles,
+               triangles, seconds, scene.parts.size(), scene.parts.size() == 1 ? "" : "s");
     fmt::print("guaranteed bound {:.6g} ({:.4g}% of the bbox diagonal {:.6g})\n", bound, 100 * relative, diagonal);
-    fmt::print("stopped: {} ({} collapses, {} evaluations)\n", stop_reason_name(r.stop), r.collapses, r.evaluations);
+    fmt::print("stopped: {} ({} collapses, {} evaluations)\n", stop_reason_name(stop), collapses, evaluations);
   }
 }
 
@@ -104,6 +124,9 @@ void add_simplify_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--strategy", args.strategy, "Re-evaluation strategy (§7.1)")
       ->check(CLI::IsMember({"lazy", "complete"}));
   cmd->add_flag("--paper-height", args.paper_height, "Place vertices by the paper's incremental rule (§5.2)");
+  cmd->add_flag("--weld-parts", args.weld_parts, "Merge parts that share vertex positions into one surface first");
+  cmd->add_option("--threads", args.threads, "Threads for simplifying parts in parallel (0 = all cores)")
+      ->check(CLI::Range(0, 1024));
   cmd->add_flag("--json", args.json, "Print one JSON object");
   cmd->callback([&ctx] {
     if (!args.triangles && args.ratio <= 0 && args.error.empty())

@@ -28,7 +28,9 @@ std::vector<LevelCheck> check_levels(const char* name, const Mesh& mesh, std::ve
   uint32_t smallest = static_cast<uint32_t>(n * fractions.back());
   SimplifyResult r = simplify(mesh, {.target_triangles = smallest, .heavy_checks = heavy});
   std::vector<LevelCheck> out;
-  const int chi_in = compute_stats(mesh).euler_characteristic;
+  // Topology is compared with the cleaned input (duplicate and repeated-vertex faces dropped,
+  // mesh/split.h), which is what level 0 of the continuum is.
+  const MeshStats in = compute_stats(extract_steps(r.pm, 0));
   for (double f : fractions) {
     Mesh lod = extract_lod(r.pm, static_cast<uint32_t>(n * f));
     size_t steps = steps_for_triangles(r.pm, static_cast<uint32_t>(n * f));
@@ -39,7 +41,11 @@ std::vector<LevelCheck> check_levels(const char* name, const Mesh& mesh, std::ve
                 100 * f, lod.triangles.size(), bound, h.hausdorff, h.hausdorff > 0 ? bound / h.hausdorff : 0.0,
                 100 * bound / h.bbox_diagonal);
     EXPECT_LE(h.hausdorff, bound) << name << " at " << f;
-    EXPECT_EQ(compute_stats(lod).euler_characteristic, chi_in) << name << ": topology changed";
+    // Topology is kept: the same Euler characteristic, components and border loops (§5.4).
+    const MeshStats st = compute_stats(lod);
+    EXPECT_EQ(st.euler_characteristic, in.euler_characteristic) << name << ": topology changed";
+    EXPECT_EQ(st.components, in.components) << name;
+    EXPECT_EQ(st.border_loops, in.border_loops) << name << ": a hole opened or closed";
   }
   return out;
 }
@@ -54,9 +60,18 @@ TEST(Simplify, GuaranteeHoldsOnSphere) {
   EXPECT_LT(levels[2].triangles, 4800 * 0.03);
 }
 
-TEST(Simplify, GuaranteeHoldsOnNoisyTerrainInterior) {
-  // Borders are not collapsed yet: the terrain simplifies in its interior only.
-  check_levels("terrain", make_terrain(60, 0.15, 2), {0.5, 0.1}, true);
+TEST(Simplify, GuaranteeHoldsOnNoisyTerrainWithItsBorder) {
+  check_levels("terrain", make_terrain(60, 0.15, 2), {0.5, 0.1, 0.02, 0.005}, true);
+}
+
+TEST(Simplify, NonManifoldFinsKeepTheirJunction) {
+  // Three pages on one spine: the spine is a junction of three surfaces. Its vertices are
+  // locked, so every LOD keeps it and the pages stay joined (no crack).
+  Mesh fins = make_fins(12, 3);
+  auto levels = check_levels("fins", fins, {0.5, 0.1}, true);
+  SimplifyResult r = simplify(fins, {.target_triangles = 40});
+  Mesh lod = extract_steps(r.pm, r.pm.collapses.size());
+  EXPECT_EQ(compute_stats(lod).nonmanifold_edges, 12u);
 }
 
 TEST(Simplify, ProgressiveMeshReplaysToTheRecordedCounts) {
@@ -129,6 +144,10 @@ TEST(SimplifyModels, Fandisk) { check_model("fandisk.obj"); }
 TEST(SimplifyModels, RockerArm) { check_model("rocker-arm.obj"); }
 TEST(SimplifyModels, Cow) { check_model("cow.obj"); }
 TEST(SimplifyModels, Spot) { check_model("spot/spot_triangulated.obj"); }
+// Real-world input (§5.4, §8): holes, many border edges, non-manifold junctions, open surfaces.
+TEST(SimplifyModels, TeapotWithBordersAndJunctions) { check_model("teapot.obj", {0.5, 0.1, 0.02}); }
+TEST(SimplifyModels, SuzanneWithNonManifoldEdge) { check_model("suzanne.obj", {0.5, 0.1, 0.02}); }
+TEST(SimplifyModels, WoodyOpenSurface) { check_model("woody.obj", {0.5, 0.1, 0.02}); }
 
 }  // namespace
 }  // namespace boundlod

@@ -1,0 +1,101 @@
+// Scenes: parts are independent surfaces, simplified in parallel (§8).
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <numeric>
+#include <unordered_map>
+
+#include "boundlod/simplify.h"
+#include "mesh/weld.h"
+
+namespace boundlod {
+
+SceneSimplifyResult simplify_scene(const Scene& scene, const SimplifyOptions& options, int threads) {
+  SceneSimplifyResult out;
+  out.parts.resize(scene.parts.size());
+  size_t total = 0;
+  for (const Part& p : scene.parts) total += p.mesh.triangles.size();
+  std::unique_ptr<tbb::global_control> limit;
+  if (threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+  // Largest parts first so that a big part does not start last and run alone.
+  std::vector<size_t> order(scene.parts.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&scene](size_t x, size_t y) {
+    return scene.parts[x].mesh.triangles.size() > scene.parts[y].mesh.triangles.size();
+  });
+  tbb::parallel_for(size_t{0}, order.size(), size_t{1}, [&](size_t i) {
+    const size_t k = order[i];
+    SimplifyOptions part_options = options;
+    if (options.target_triangles > 0 && total > 0) {
+      const double share = static_cast<double>(scene.parts[k].mesh.triangles.size()) / static_cast<double>(total);
+      part_options.target_triangles = static_cast<uint32_t>(std::floor(options.target_triangles * share));
+    }
+    out.parts[k] = simplify(scene.parts[k].mesh, part_options);
+  });
+  for (const SimplifyResult& r : out.parts) out.bound = std::max(out.bound, r.bound);
+  return out;
+}
+
+namespace {
+
+struct PositionHash {
+  size_t operator()(const Vec3& p) const {
+    auto bits = [](double v) {
+      if (v == 0) v = 0;  // −0 and +0 weld
+      uint64_t u;
+      std::memcpy(&u, &v, sizeof u);
+      return u;
+    };
+    return bits(p.x) * 0x9e3779b97f4a7c15ull ^ bits(p.y) * 0xc2b2ae3d27d4eb4full ^ bits(p.z);
+  }
+};
+
+uint32_t find_root(std::vector<uint32_t>& parent, uint32_t x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+void append_mesh(Mesh& dst, const Mesh& src) {
+  const auto offset = static_cast<uint32_t>(dst.positions.size());
+  dst.positions.insert(dst.positions.end(), src.positions.begin(), src.positions.end());
+  for (Tri t : src.triangles) dst.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+}
+
+}  // namespace
+
+Scene weld_touching_parts(const Scene& scene) {
+  const auto n = static_cast<uint32_t>(scene.parts.size());
+  std::vector<uint32_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0u);
+  std::unordered_map<Vec3, uint32_t, PositionHash> owner;
+  for (uint32_t k = 0; k < n; ++k)
+    for (const Vec3& p : scene.parts[k].mesh.positions) {
+      auto [it, fresh] = owner.emplace(p, k);
+      if (!fresh) parent[find_root(parent, k)] = find_root(parent, it->second);
+    }
+  Scene out;
+  out.materials = scene.materials;
+  std::unordered_map<uint32_t, size_t> group_part;
+  for (uint32_t k = 0; k < n; ++k) {
+    const uint32_t root = find_root(parent, k);
+    auto [it, fresh] = group_part.emplace(root, out.parts.size());
+    if (fresh) {
+      out.parts.push_back(scene.parts[k]);
+    } else {
+      // Attributes do not survive a merge of differently attributed parts: keep positions only.
+      Part& dst = out.parts[it->second];
+      dst.mesh.uvs.clear(), dst.mesh.uv_triangles.clear();
+      dst.mesh.normals.clear(), dst.mesh.normal_triangles.clear();
+      dst.mesh.colors.clear(), dst.mesh.color_triangles.clear();
+      append_mesh(dst.mesh, scene.parts[k].mesh);
+    }
+  }
+  for (Part& p : out.parts) weld_exact(p.mesh);  // the shared positions become shared vertices
+  return out;
+}
+
+}  // namespace boundlod
