@@ -1,20 +1,66 @@
-// `boundlod demo`: the main job on a built-in example, no files needed.
+// `boundlod demo`: the whole pipeline on the paper's wrinkled torus, made in code — no files
+// needed. Simplifies once (one progressive mesh), writes a few LODs, and checks each one's
+// guaranteed bound against the independently measured Hausdorff distance.
 #include <fmt/core.h>
 
+#include <chrono>
+#include <filesystem>
+#include <string>
+
 #include "boundlod/generate.h"
+#include "boundlod/io.h"
+#include "boundlod/measure.h"
+#include "boundlod/simplify.h"
 #include "cli/commands.h"
 
 namespace boundlod::cli {
+namespace {
+
+struct DemoArgs {
+  int resolution = 120;
+  std::string out_dir = "boundlod-demo";
+};
+
+int run_demo(const DemoArgs& args) {
+  Mesh torus = make_wrinkled_torus(args.resolution);
+  const auto n = static_cast<uint32_t>(torus.triangles.size());
+  fmt::print("wrinkled torus (the paper's §8 test shape): {} vertices, {} triangles\n", torus.positions.size(), n);
+  auto t0 = std::chrono::steady_clock::now();
+  SimplifyResult r = simplify(torus, {.target_triangles = n / 256});
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fmt::print("progressive mesh: {} collapses, {} evaluations in {:.2f} s\n\n", r.collapses, r.evaluations, seconds);
+
+  std::filesystem::create_directories(args.out_dir);
+  fmt::print("{:>5} {:>9} {:>12} {:>12} {:>9}  {}\n", "level", "triangles", "bound", "measured", "bound ok", "file");
+  bool all_ok = true;
+  int level = 0;
+  for (uint32_t target = n; target >= n / 256 && target > 0; target /= 4, ++level) {
+    size_t steps = steps_for_triangles(r.pm, target);
+    Scene scene;
+    scene.parts.push_back({"torus", "", Part{}.transform, extract_steps(r.pm, steps)});
+    const std::string file = (std::filesystem::path(args.out_dir) / fmt::format("torus_lod{}.obj", level)).string();
+    WriteReport written = write_scene(file, scene);
+    const double bound = bound_after(r.pm, steps) + written.max_rounding;
+    HausdorffResult h = measure_hausdorff(scene.parts[0].mesh, torus, {.sampling = {.samples = 200000}});
+    const bool ok = h.hausdorff <= bound;
+    all_ok = all_ok && ok;
+    fmt::print("{:>5} {:>9} {:>12.6g} {:>12.6g} {:>9}  {}\n", level, scene.parts[0].mesh.triangles.size(), bound,
+               h.hausdorff, ok ? "yes" : "NO", file);
+  }
+  fmt::print("\nbound = guaranteed two-sided distance to the input (successive mappings + boxes);\n"
+             "measured = independent sampled Hausdorff distance (it can only under-estimate).\n");
+  return all_ok ? 0 : 3;
+}
+
+}  // namespace
 
 void add_demo_command(CLI::App& app, Context& ctx) {
-  auto* cmd = app.add_subcommand("demo", "Run the pipeline on the built-in wrinkled torus");
-  static int resolution = 100;
-  cmd->add_option("--resolution", resolution, "Torus grid resolution (2·n² triangles)")->check(CLI::Range(8, 2000));
-  cmd->callback([&ctx] {
-    Mesh torus = make_wrinkled_torus(resolution);
-    fmt::print("wrinkled torus: {} vertices, {} triangles\n", torus.positions.size(), torus.triangles.size());
-    ctx.exit_code = 0;
-  });
+  auto* cmd = app.add_subcommand("demo", "Run the pipeline on the built-in wrinkled torus (no files needed)");
+  static DemoArgs args;
+  cmd->add_option("--resolution", args.resolution, "Torus grid resolution n (2·n² triangles; the paper's is 199)")
+      ->check(CLI::Range(8, 2000));
+  cmd->add_option("--out", args.out_dir, "Folder for the LOD files");
+  cmd->callback([&ctx] { ctx.exit_code = run_demo(args); });
 }
 
 }  // namespace boundlod::cli
