@@ -151,3 +151,59 @@ TEST(SimplifyModels, WoodyOpenSurface) { check_model("woody.obj", {0.5, 0.1, 0.0
 
 }  // namespace
 }  // namespace boundlod
+
+namespace boundlod {
+namespace {
+
+// A scene like the paper's Bronco (339 parts): many small independent parts.
+Scene many_parts(int count) {
+  Scene s;
+  for (int k = 0; k < count; ++k) {
+    Mesh m = k % 2 ? make_wrinkled_torus(6 + k % 4) : make_sphere(4 + k % 3, 6 + k % 4);
+    for (Vec3& p : m.positions) p = p + Vec3{3.0 * (k % 20), 3.0 * (k / 20), 0};
+    s.parts.push_back({"part" + std::to_string(k), "", Part{}.transform, m});
+  }
+  return s;
+}
+
+TEST(SimplifyScene, ManyPartsGiveTheSameResultOnOneOrTwoThreads) {
+  Scene s = many_parts(320);
+  size_t total = 0;
+  for (const Part& p : s.parts) total += p.mesh.triangles.size();
+  SceneSimplifyResult one = simplify_scene(s, {.target_triangles = static_cast<uint32_t>(total / 10)}, 1);
+  SceneSimplifyResult two = simplify_scene(s, {.target_triangles = static_cast<uint32_t>(total / 10)}, 2);
+  ASSERT_EQ(one.parts.size(), 320u);
+  double worst = 0;
+  for (size_t k = 0; k < s.parts.size(); ++k) {
+    ASSERT_EQ(one.parts[k].pm.collapses.size(), two.parts[k].pm.collapses.size());
+    EXPECT_EQ(one.parts[k].bound, two.parts[k].bound);
+    worst = std::max(worst, one.parts[k].bound);
+  }
+  EXPECT_EQ(one.bound, worst);  // the scene's bound is its worst part's
+  // Spot-check the guarantee on a few parts.
+  for (size_t k : {0u, 1u, 157u, 319u}) {
+    Mesh lod = extract_steps(one.parts[k].pm, one.parts[k].pm.collapses.size());
+    EXPECT_LE(measure_hausdorff(lod, s.parts[k].mesh, {.sampling = {.samples = 50000}}).hausdorff, one.parts[k].bound);
+  }
+}
+
+TEST(SimplifyScene, WeldPartsJoinsTouchingParts) {
+  // Two halves of a grid as two parts sharing the middle column of vertices.
+  Mesh grid = make_grid(8);
+  Scene s;
+  Mesh left, right;
+  for (Mesh* half : {&left, &right}) half->positions = grid.positions;
+  for (const Tri& t : grid.triangles) {
+    double cx = (grid.positions[t[0]].x + grid.positions[t[1]].x + grid.positions[t[2]].x) / 3;
+    (cx < 0.5 ? left : right).triangles.push_back(t);
+  }
+  s.parts.push_back({"left", "", Part{}.transform, left});
+  s.parts.push_back({"right", "", Part{}.transform, right});
+  Scene welded = weld_touching_parts(s);
+  ASSERT_EQ(welded.parts.size(), 1u);
+  EXPECT_EQ(welded.parts[0].mesh.triangles.size(), grid.triangles.size());
+  EXPECT_EQ(compute_stats(welded.parts[0].mesh).border_loops, 1u);
+}
+
+}  // namespace
+}  // namespace boundlod
