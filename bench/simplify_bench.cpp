@@ -29,6 +29,7 @@
 #include <vector>
 
 #include <fmt/core.h>
+#include <sys/resource.h>
 
 #include "boundlod/generate.h"
 #include "boundlod/io.h"
@@ -309,6 +310,14 @@ size_t proc_status_bytes(const char* key) {
   return 0;
 }
 
+// User + system CPU seconds of this process: on a shared machine, wall time includes waiting.
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 // Linux ≥ 4.0: writing 5 to clear_refs resets the peak resident set size to the current one.
 bool reset_peak_rss() {
   std::ofstream out("/proc/self/clear_refs");
@@ -328,11 +337,12 @@ void section_scale(const Args& args) {
   fmt::print("\n## scale: make_wrinkled_torus({}) = {} triangles (generated in {:.1f} s), target {} ({}); one run\n",
              args.scale_n, n_in, gen_s, target, target ? "partial" : "full progressive mesh");
   auto t0 = Clock::now();
+  const double cpu0 = cpu_seconds();
   SimplifyResult r = simplify(mesh, {.target_triangles = target});
-  const double s = seconds_since(t0);
+  const double s = seconds_since(t0), cpu = cpu_seconds() - cpu0;
   const size_t hwm1 = proc_status_bytes("VmHWM:");
-  fmt::print("torus{:<10} {}→{} triangles, {} evaluations, {} collapses, {:.1f} s ({:.1f} min), bound {:.4g}, stop: {}\n",
-             args.scale_n, n_in, r.triangles, r.evaluations, r.collapses, s, s / 60, r.bound, stop_reason_name(r.stop));
+  fmt::print("torus{:<10} {}→{} triangles, {} evaluations, {} collapses, {:.1f} s wall ({:.1f} min), {:.1f} s CPU, bound {:.4g}, stop: {}\n",
+             args.scale_n, n_in, r.triangles, r.evaluations, r.collapses, s, s / 60, cpu, r.bound, stop_reason_name(r.stop));
   fmt::print("memory: RSS before {:.0f} MiB (input mesh), peak before {:.0f} MiB{}, peak after {:.0f} MiB; "
              "simplify's peak growth {:.0f} bytes per input triangle, whole-process peak {:.0f} bytes per triangle\n",
              static_cast<double>(rss0) / 1048576.0, static_cast<double>(hwm0) / 1048576.0,
