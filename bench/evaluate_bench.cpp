@@ -53,7 +53,7 @@ const char* candidate_name(Candidate c) {
 
 constexpr Candidate kCandidates[] = {Candidate::Hint, Candidate::Midpoint, Candidate::KeepA, Candidate::KeepB,
                                      Candidate::KernelCentre};
-constexpr Reject kRejects[] = {Reject::LinkCondition,       Reject::Locked,           Reject::BorderNotHandled,
+constexpr Reject kRejects[] = {Reject::LinkCondition,       Reject::Locked,
                                Reject::TooLarge,            Reject::NoFoldFreeDirection, Reject::FoldedProjection,
                                Reject::NotOneToOne,         Reject::EmptyKernel,      Reject::Uncertain};
 
@@ -140,9 +140,6 @@ void report(const Fresh& f, const Config& cfg, const Run& r, int repeat, const s
         common_sum += s.bound;
         ++common_n;
       }
-    } else if (s.reason == Reject::BorderNotHandled) {
-      border_ns.push_back(s.ns);
-      reasons[s.reason]++;
     } else {
       rej_ns.push_back(s.ns);
       reasons[s.reason]++;

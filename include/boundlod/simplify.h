@@ -29,6 +29,10 @@ struct SimplifyOptions {
   Strategy strategy = Strategy::Lazy;
   bool paper_height = false;  // §5.2's height rule (min incremental deviation) instead of min bound
   bool heavy_checks = false;  // validate the connectivity around every collapse (tests)
+  // §6: carry texture coordinates through the mapping. Vertices on a UV seam are then locked
+  // (seams are not yet simplified as shared borders), which limits how far a textured mesh can
+  // go; without it the UVs are dropped and the geometry simplifies freely.
+  bool keep_uvs = false;
 };
 
 // One edge collapse: `removed` merges into `kept`, which moves to `position`. `bound` is the
@@ -37,6 +41,7 @@ struct CollapseRecord {
   uint32_t kept, removed;
   Vec3 position;
   double bound;
+  Vec2 uv;  // §6: the kept vertex's new texture coordinates, when the mesh has UVs
 };
 
 struct ProgressiveMesh {

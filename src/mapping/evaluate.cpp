@@ -37,6 +37,7 @@ struct Local {
   ProjectionFrame frame;
   double slack = 0, extent = 0, maxabs = 0;
   bool a_border = false, b_border = false;
+  const std::vector<Vec2>* uvs = nullptr;
 };
 
 // The minimiser of the sum of squared distances to the planes of the old triangles (a
@@ -88,6 +89,7 @@ Reject prepare(const MeshView& mesh, uint32_t h, Local& L, bool& used_lp) {
   if (!link_condition(c, h)) return Reject::LinkCondition;
   if (!gather_neighborhood(c, h, L.nb)) return Reject::LinkCondition;
   if (static_cast<int>(L.nb.old_tris.size()) > kMaxNeighborhoodTriangles) return Reject::TooLarge;
+  L.uvs = mesh.uvs;
   L.a_border = c.is_border_vertex(L.nb.a);
   L.b_border = c.is_border_vertex(L.nb.b);
   const int nv = 2 + L.nb.ring_size();
@@ -149,6 +151,21 @@ bool slide_along_border(Local& L, const BorderPlan& plan) {
          fan_ok(fan_angle_sum(L.nb.old_tris, L.nb.fan_b, 1, L.q.data()), !L.b_border);
 }
 
+// §6: g's texture coordinates are those of the old surface point it maps to — the old triangle
+// that contains p (the overlay's "g" point), interpolated there.
+Vec2 texture_at(const Local& L, Vec2 p, const std::vector<CellPoint>& points) {
+  for (const CellPoint& cp : points) {
+    if (!cp.generated) continue;
+    const auto& t = L.nb.old_tris[__builtin_ctzll(cp.old_mask)];
+    Vec2 a = L.q[t[0]], b = L.q[t[1]], c = L.q[t[2]];
+    double area = cross(b - a, c - a);
+    double w0 = cross(b - p, c - p) / area, w1 = cross(c - p, a - p) / area, w2 = 1 - w0 - w1;
+    const auto& uv = *L.uvs;
+    return w0 * uv[L.nb.global(t[0])] + w1 * uv[L.nb.global(t[1])] + w2 * uv[L.nb.global(t[2])];
+  }
+  return {};
+}
+
 // Overlay, height and boxes for one planar position; returns false on numerical doubt.
 bool evaluate_position(const Local& L, Vec2 p, const BorderPlan& plan, const CollapseOptions& options,
                        CollapseEvaluation& out, std::vector<CellPoint>& points) {
@@ -175,6 +192,7 @@ bool evaluate_position(const Local& L, Vec2 p, const BorderPlan& plan, const Col
   out.incremental = incremental_deviation(points, d, t);
   out.position = plan.fixed >= 0 ? L.pos[plan.fixed] : lift(L.frame, p, t);
   out.planar = p;
+  if (L.uvs) out.uv = texture_at(L, p, points);
   return std::isfinite(out.bound);
 }
 
@@ -188,6 +206,7 @@ void keep_better(const CollapseEvaluation& trial, Candidate kind, const Collapse
   best.incremental = trial.incremental;
   best.bound = trial.bound;
   best.new_boxes = trial.new_boxes;
+  best.uv = trial.uv;
   best.candidate = kind;
   any = true;
 }

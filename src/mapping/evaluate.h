@@ -47,6 +47,8 @@ struct MeshView {
   const std::vector<Vec3>* positions;
   const std::vector<Box>* boxes;  // per triangle id
   const std::vector<uint8_t>* locked = nullptr;  // per vertex: never collapsed (junctions)
+  // §6: per-vertex texture coordinates (vertices on a UV seam are locked), or null.
+  const std::vector<Vec2>* uvs = nullptr;
 };
 
 struct CollapseEvaluation {
@@ -59,6 +61,7 @@ struct CollapseEvaluation {
   Vec2 planar;                        // the generated vertex's planar position p
   int moved = -1;                     // §5.4: 0 (a) or 1 (b) slid along the border, or −1
   Vec2 moved_to;                      // its planar image
+  Vec2 uv;                            // §6: g's texture coordinates through the mapping (if uvs)
   double incremental = 0;             // max deviation between the old and new neighbourhoods
   double bound = 0;                   // largest box bound among the new triangles
   std::vector<uint32_t> new_tri_ids;  // the triangles that survive, in the neighbourhood's order

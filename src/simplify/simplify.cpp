@@ -42,6 +42,7 @@ class Simplifier {
     // The queue is ordered by the bound at the paper's height (§5.2), which is cheap; the collapse
     // itself, when chosen, re-evaluates with the height that minimises the bound directly, which
     // can only lower it (minimise_box_bound never returns a worse height).
+    lock_uv_seams(mesh);
     eval_options_.height = HeightRule::MinIncremental;
     final_options_.height = options.paper_height ? HeightRule::MinIncremental : HeightRule::MinBoxBound;
   }
@@ -49,14 +50,17 @@ class Simplifier {
   SimplifyResult run(const Mesh& mesh);
 
  private:
+  MeshView view() const { return {&conn_, &positions_, &boxes_, &locked_, uvs_.empty() ? nullptr : &uvs_}; }
   uint32_t canonical(uint32_t h) const { return conn_.twin[h] != kNone && conn_.twin[h] < h ? conn_.twin[h] : h; }
   void evaluate_and_push(uint32_t h);
   void collapse(const CollapseEvaluation& ev, SimplifyResult& result);
   void touch_around(uint32_t v);
+  void lock_uv_seams(const Mesh& mesh);
   void mark_dirty(uint32_t h);
 
   SimplifyOptions options_;
   std::vector<uint8_t> locked_;
+  std::vector<Vec2> uvs_;  // per vertex, when the mesh has UVs (seam vertices are locked)
   CollapseOptions eval_options_, final_options_;
   std::vector<Vec3> positions_;
   Connectivity conn_;
@@ -70,11 +74,32 @@ class Simplifier {
   double bound_ = 0;
 };
 
+// §6: a vertex whose corners carry different texture coordinates sits on a UV seam (a border
+// between texture patches). Until seams are simplified as shared borders, such vertices are
+// locked; every other vertex has one UV, carried through each collapse by the mapping.
+void Simplifier::lock_uv_seams(const Mesh& mesh) {
+  if (!mesh.has_uvs()) return;
+  const auto nv = mesh.positions.size();
+  uvs_.assign(nv, Vec2{});
+  std::vector<uint8_t> seen(nv, 0);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = mesh.triangles[t][k];
+      const Vec2 uv = mesh.uvs[mesh.uv_triangles[t][k]];
+      if (!seen[v]) {
+        seen[v] = 1;
+        uvs_[v] = uv;
+      } else if (!(uvs_[v] == uv)) {
+        locked_[v] = 1;
+      }
+    }
+}
+
 void Simplifier::evaluate_and_push(uint32_t h) {
   ++version_[h];
   dirty_[h] = 0;
   ++evaluations_;
-  CollapseEvaluation ev = evaluate_collapse({&conn_, &positions_, &boxes_, &locked_}, h, eval_options_);
+  CollapseEvaluation ev = evaluate_collapse(view(), h, eval_options_);
   // Edges that cannot be collapsed now stay in the queue at infinite cost: if a later collapse
   // nearby marks them dirty, they are looked at again once everything finite has gone.
   cost_[h] = ev.ok() ? ev.bound : std::numeric_limits<double>::infinity();
@@ -113,7 +138,8 @@ void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) 
   positions_[a] = ev.position;
   for (size_t j = 0; j < ev.new_tri_ids.size(); ++j) boxes_[ev.new_tri_ids[j]] = ev.new_boxes[j];
   bound_ = std::max(bound_, ev.bound);
-  result.pm.collapses.push_back({a, b, ev.position, bound_});
+  if (!uvs_.empty()) uvs_[a] = ev.uv;
+  result.pm.collapses.push_back({a, b, ev.position, bound_, ev.uv});
   result.pm.triangles_after.push_back(conn_.alive_triangles);
   if (options_.heavy_checks) {
     std::string problem = validate_around(conn_, a);
@@ -161,7 +187,7 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
     // The entry is clean, so its cost is current; the evaluation itself (position, boxes) is not
     // stored per edge, so it is recomputed for the collapse (counted apart from the evaluations).
     ++final_evaluations_;
-    CollapseEvaluation ev = evaluate_collapse({&conn_, &positions_, &boxes_, &locked_}, h, final_options_);
+    CollapseEvaluation ev = evaluate_collapse(view(), h, final_options_);
     if (!ev.ok()) throw std::logic_error("a clean edge's evaluation changed without a nearby collapse");
     if (std::max(bound_, ev.bound) > options_.max_error) {
       result.stop = StopReason::ErrorLimit;
@@ -186,6 +212,9 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
 
 SimplifyResult simplify(const Mesh& input, const SimplifyOptions& options) {
   Mesh mesh = input;
+  if (!options.keep_uvs) mesh.uvs.clear(), mesh.uv_triangles.clear();
+  // Normals and colours are not carried yet: the LOD's are recomputed by whoever renders it.
+  mesh.normals.clear(), mesh.normal_triangles.clear(), mesh.colors.clear(), mesh.color_triangles.clear();
   // The paper's split into manifold surfaces (§8); see mesh/split.h. Going beyond it, the
   // junction vertices are locked so that the pieces stay joined there.
   SplitStats split = make_manifold(mesh);

@@ -207,3 +207,40 @@ TEST(SimplifyScene, WeldPartsJoinsTouchingParts) {
 
 }  // namespace
 }  // namespace boundlod
+
+namespace boundlod {
+namespace {
+
+TEST(SimplifyUvs, TextureCoordinatesFollowTheMappingAndSeamsStay) {
+  // The torus's u = 0 and v = 0 circles are UV seams (two UVs per vertex there).
+  Mesh torus = make_wrinkled_torus(24);
+  SimplifyResult r = simplify(torus, {.target_triangles = 300, .keep_uvs = true});
+  Mesh lod = extract_steps(r.pm, r.pm.collapses.size());
+  ASSERT_TRUE(lod.has_uvs());
+  ASSERT_EQ(lod.uv_triangles.size(), lod.triangles.size());
+  // Interpolated UVs stay inside the input's chart, [0, 1]².
+  for (const Vec2& uv : lod.uvs) {
+    EXPECT_GE(uv.x, 0.0);
+    EXPECT_LE(uv.x, 1.0);
+    EXPECT_GE(uv.y, 0.0);
+    EXPECT_LE(uv.y, 1.0);
+  }
+  // The seam is still a seam: some vertex carries two different UVs (u = 0 and u = 1).
+  std::vector<Vec2> first(lod.positions.size(), Vec2{-1, -1});
+  bool seam = false;
+  for (size_t t = 0; t < lod.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      Vec2 uv = lod.uvs[lod.uv_triangles[t][k]];
+      Vec2& f = first[lod.triangles[t][k]];
+      if (f.x < 0) f = uv;
+      else seam |= !(f == uv);
+    }
+  EXPECT_TRUE(seam);
+  EXPECT_LE(measure_hausdorff(lod, torus, {.sampling = {.samples = 100000}}).hausdorff, r.bound);
+  // Without keep_uvs the LOD has none (and simplifies further).
+  SimplifyResult plain = simplify(torus, {.target_triangles = 300});
+  EXPECT_FALSE(extract_steps(plain.pm, 1).has_uvs());
+}
+
+}  // namespace
+}  // namespace boundlod
