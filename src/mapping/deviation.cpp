@@ -83,8 +83,9 @@ double minimise_box_bound(const BoxConstraints& c, Vec3 d, double t0, double t_g
   double lo = t_ground - f0, hi = t_ground + f0;
   double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
   double f1 = c.bound_at(d, x1, slack), f2 = c.bound_at(d, x2, slack);
-  // 24 steps shrink the bracket to 0.618^24 ≈ 1e-5 of 2·f(t0): far below what matters.
-  for (int it = 0; it < 24; ++it) {
+  // 16 steps shrink the bracket to 0.618^16 ≈ 5e-4 of 2·f(t0): the bound is then within that
+  // fraction of its minimum (and never above f(t0)).
+  for (int it = 0; it < 16; ++it) {
     if (f1 <= f2) {
       hi = x2, x2 = x1, f2 = f1;
       x1 = hi - phi * (hi - lo);

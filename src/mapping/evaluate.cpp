@@ -188,6 +188,10 @@ bool evaluate_position(const Local& L, Vec2 p, const BorderPlan& plan, const Col
       if (cp.generated) t_ground = -dot(cp.base, d);
     t = minimise_box_bound(boxes, d, t, t_ground, L.slack);
   }
+  if (options.cost_only) {
+    out.bound = boxes.bound_at(d, t, L.slack);
+    return std::isfinite(out.bound);
+  }
   out.bound = boxes.boxes_at(d, t, L.slack, out.new_boxes);
   out.incremental = incremental_deviation(points, d, t);
   out.position = plan.fixed >= 0 ? L.pos[plan.fixed] : lift(L.frame, p, t);

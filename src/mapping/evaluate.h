@@ -39,6 +39,7 @@ struct CollapseOptions {
   bool try_all_candidates = false;  // evaluate every valid 2D position, keep the smallest bound
   bool quadric_hint = true;         // try the neighbourhood's quadric optimum as the first position
   std::vector<CellPoint>* record_overlay = nullptr;  // tests: receives the chosen overlay's points
+  bool cost_only = false;  // only `bound` is needed (queue ordering): skip the rest of the result
 };
 
 // What the simplifier's state looks like to the evaluator.

@@ -5,8 +5,10 @@
 namespace boundlod {
 
 // §4.1: the average normal is accepted as the projection direction when every unit normal of the
-// neighbourhood is within acos(0.2) ≈ 78° of it; below that the max-margin LP is tried.
-constexpr double kGoodProjectionMargin = 0.2;
+// neighbourhood is within acos(0.05) ≈ 87° of it; below that the max-margin LP is tried. (At 0.2
+// the LP ran on a sizeable share of coarse neighbourhoods for no gain in the bounds: the
+// direction only has to give a valid embedding, which is verified exactly afterwards.)
+constexpr double kGoodProjectionMargin = 0.05;
 
 // §4.1: a direction whose smallest n̂·d is below this (≈ 89.94°) is treated as no direction: the
 // projected triangles would be needles whose barycentric coordinates amplify rounding.

@@ -44,6 +44,7 @@ class Simplifier {
     // can only lower it (minimise_box_bound never returns a worse height).
     lock_uv_seams(mesh);
     eval_options_.height = HeightRule::MinIncremental;
+    eval_options_.cost_only = true;
     final_options_.height = options.paper_height ? HeightRule::MinIncremental : HeightRule::MinBoxBound;
   }
 
