@@ -1,2 +1,5 @@
-# lod/: see docs/design.md
-target_sources(boundlod PRIVATE)
+# lod/: LOD chains, switching distances, the report plot (include/boundlod/lod.h, docs/lod.md).
+target_sources(boundlod PRIVATE
+  chain.cpp
+  plot.cpp
+)

@@ -1,0 +1,128 @@
+// boundlod — LOD chains with guaranteed switching distances (Cohen, Manocha, Olano §7.2).
+//
+//   ProgressiveMesh pm = simplify(part.mesh).pm;
+//   LodChain chain = build_lod_chain(part.mesh, pm);          // halving: n, ⌈n/2⌉, ⌈n/4⌉ …
+//   write_lod_glb("out.glb", LodScene{.parts = {{"part", "", identity, chain}}});
+//
+// Every level carries a bound that is true *for the file*: the progressive mesh's guaranteed
+// two-sided Hausdorff bound after that many collapses, plus the largest float32 rounding of the
+// level's positions (files store float32). From the bound and a view (field of view, viewport
+// height, pixel tolerance) each level gets the distance from which it may replace the finer
+// levels without moving the silhouette by more than the tolerance (see docs/lod.md).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "boundlod/io.h"
+#include "boundlod/mesh.h"
+#include "boundlod/simplify.h"
+
+namespace boundlod {
+
+// How the LODs will be seen: a perspective camera with vertical field of view `fov_degrees` on a
+// viewport `height_pixels` tall; an LOD is acceptable while its bound projects to ≤ `pixels`.
+struct ViewParams {
+  double pixels = 1;
+  double fov_degrees = 45;
+  double height_pixels = 1080;
+};
+
+struct LodOptions {
+  // 0: halve until a level has at most `min_triangles` or the mesh cannot get smaller.
+  // K > 0: exactly K levels (level 0 included) while each is smaller than the previous.
+  uint32_t levels = 0;
+  uint32_t min_triangles = 64;
+  // Non-empty: instead of halving, one level per bound e: the coarsest mesh of the continuum whose
+  // bound (rounding included) is ≤ e. Level 0 (the input) is always first.
+  std::vector<double> errors;
+  ViewParams view;
+};
+
+struct BoundingSphere {
+  Vec3 center;
+  double radius = 0;
+};
+
+struct LodLevel {
+  uint32_t index = 0;       // 0 = the input
+  uint32_t triangles = 0;
+  size_t steps = 0;         // collapses of the progressive mesh (0 for level 0)
+  double bound = 0;         // bound_after(steps) + float32 rounding of `mesh.positions`
+  double bound_relative = 0;  // bound / the input's bounding-box diagonal
+  double switch_distance = 0;  // use this level from this eye-to-sphere-centre distance on
+  // Fraction of the viewport height the bounding sphere covers at `switch_distance`: the level is
+  // used while the coverage is at most this. +infinity for level 0.
+  double screen_coverage = std::numeric_limits<double>::infinity();
+  Mesh mesh;                // level 0 is the input mesh itself (with its attributes)
+};
+
+struct LodChain {
+  std::vector<LodLevel> levels;  // finest first; triangle counts strictly decreasing
+  BoundingSphere sphere;         // of the input; shared by all levels
+  double bbox_diagonal = 0;      // of the input
+  uint32_t input_triangles = 0;
+  ViewParams view;
+  // The whole continuum, sampled: (triangles, guaranteed bound) after k collapses, for k spread
+  // evenly on a log scale of the triangle count (plots; no rounding added).
+  std::vector<std::pair<uint32_t, double>> continuum;
+};
+
+// Chooses the levels from `pm` (made by simplify(input)). Throws UsageError on bad options.
+LodChain build_lod_chain(const Mesh& input, const ProgressiveMesh& pm, const LodOptions& options = {});
+
+// Sum of the triangles of all levels (§7.2: a halving chain stays below 2 × the input).
+uint64_t total_triangles(const LodChain& chain);
+
+// The smallest sphere centred on the bounding-box centre holding every used vertex.
+BoundingSphere bounding_sphere(const Mesh& mesh);
+
+// §7.2: a deviation `bound` seen at depth d projects to bound·H / (2·d·tan(θ/2)) pixels. The
+// closest point of a sphere of radius r whose centre is at distance D is at depth ≥ D − r, so the
+// bound is within `view.pixels` from D = bound·H / (2·p·tan(θ/2)) + r on. 0 for a zero bound.
+double switch_distance(double bound, double radius, const ViewParams& view);
+// Pixels that `bound` may cover when the sphere's centre is at `distance` (> radius).
+double projected_pixels(double bound, double distance, double radius, const ViewParams& view);
+// Fraction of the viewport height covered by the sphere's diameter at `distance` (small-angle
+// projection): 2r / (2·D·tan(θ/2)) = r / (D·tan(θ/2)). +infinity at distance 0.
+double screen_coverage(double distance, double radius, const ViewParams& view);
+
+// ---- export ----------------------------------------------------------------------------------
+
+struct LodPart {
+  std::string name;
+  std::string material;  // Material::name in LodScene::materials, or empty
+  std::array<double, 16> transform{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  LodChain chain;
+};
+
+struct LodScene {
+  std::vector<LodPart> parts;
+  std::vector<Material> materials;
+  // Relative texture paths (Material::base_color_texture) are looked up from here.
+  std::filesystem::path texture_dir;
+};
+
+// One GLB: per part a node with level 0 carrying MSFT_lod (ids of the lower levels' nodes, which
+// are not in the scene) and extras.MSFT_screencoverage; every level's node has extras with its
+// bound, switching distance and the view they assume. Vertex-cache optimised indices, float32
+// positions, area-weighted normals, UVs and an embedded base-colour texture when present.
+// Atomic (temporary file + rename). max_rounding is the largest rounding actually written, which
+// the levels' bounds already include.
+WriteReport write_lod_glb(const std::filesystem::path& file, const LodScene& scene);
+
+// One file per level with write_scene: `out.obj` → out_lod0.obj, out_lod1.obj … (returns the
+// paths). Level k of every part goes into file k; parts with fewer levels repeat their last one.
+std::vector<std::filesystem::path> write_lod_levels(const std::filesystem::path& file, const LodScene& scene);
+
+// The report plot (the paper's Figures 10–12): guaranteed bound (and `measured`, dashed, when
+// given: measured[part][level]) against triangle count on log-log axes, one colour per part, with
+// the LOD table below. A standalone SVG document.
+std::string lod_report_svg(const LodScene& scene, const std::vector<std::vector<double>>& measured = {});
+
+}  // namespace boundlod

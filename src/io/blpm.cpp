@@ -1,0 +1,267 @@
+// The .blpm progressive-mesh file (docs/blpm.md): a 32-byte header, then per part the base mesh
+// and every collapse. Little-endian regardless of the host; float64 as IEEE-754 bit patterns.
+#include "io/blpm.h"
+
+#include <unistd.h>
+
+#include <bit>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "boundlod/error.h"
+#include "io/readers.h"
+
+namespace boundlod::detail {
+namespace {
+
+constexpr char kMagic[4] = {'B', 'L', 'P', 'M'};
+constexpr uint32_t kVersion = 1;
+constexpr size_t kHeaderBytes = 32;
+// name length + material length + transform + the four counts + triangles_after[0]
+constexpr uint64_t kMinPartBytes = 4 + 4 + 16 * 8 + 4 * 4 + 4;
+constexpr uint64_t kCollapseBytes = 4 + 4 + 3 * 8 + 8;
+
+class Writer {
+ public:
+  void u32(uint32_t v) {
+    for (int i = 0; i < 4; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+  }
+  void u64(uint64_t v) {
+    for (int i = 0; i < 8; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+  }
+  void f64(double v) { u64(std::bit_cast<uint64_t>(v)); }
+  void text(const std::string& s) {
+    u32(static_cast<uint32_t>(s.size()));
+    out_ += s;
+  }
+  std::string& bytes() { return out_; }
+
+ private:
+  std::string out_;
+};
+
+class Reader {
+ public:
+  Reader(std::string_view bytes, size_t offset, const std::string& name) : b_(bytes), at_(offset), name_(name) {}
+
+  [[noreturn]] void fail(size_t offset, const std::string& reason) const {
+    throw InputError(name_, "byte " + std::to_string(offset), reason);
+  }
+  // Throws unless `count` items of `size` bytes remain: checked before anything is allocated.
+  void need(uint64_t count, uint64_t size, const char* what) const {
+    const uint64_t left = b_.size() - at_;
+    if (size != 0 && count > left / size)
+      fail(at_, std::string("truncated: ") + std::to_string(count) + " " + what + " need " +
+                    std::to_string(count * size) + " bytes, " + std::to_string(left) + " left");
+  }
+  uint32_t u32() {
+    need(1, 4, "bytes");
+    uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= static_cast<uint32_t>(static_cast<unsigned char>(b_[at_ + i])) << (8 * i);
+    at_ += 4;
+    return v;
+  }
+  uint64_t u64() {
+    need(1, 8, "bytes");
+    uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) v |= static_cast<uint64_t>(static_cast<unsigned char>(b_[at_ + i])) << (8 * i);
+    at_ += 8;
+    return v;
+  }
+  double f64() { return std::bit_cast<double>(u64()); }
+  double finite() {
+    const size_t where = at_;
+    const double v = f64();
+    if (!std::isfinite(v)) fail(where, "not a finite number");
+    return v;
+  }
+  std::string text(const char* what) {
+    const uint32_t n = u32();
+    need(n, 1, what);
+    std::string s(b_.substr(at_, n));
+    at_ += n;
+    return s;
+  }
+  size_t offset() const { return at_; }
+  size_t left() const { return b_.size() - at_; }
+
+ private:
+  std::string_view b_;
+  size_t at_;
+  const std::string& name_;
+};
+
+void encode_part(Writer& w, const PmPart& part) {
+  const ProgressiveMesh& pm = part.pm;
+  w.text(part.name);
+  w.text(part.material);
+  for (double v : part.transform) w.f64(v);
+  w.u32(static_cast<uint32_t>(pm.base.positions.size()));
+  w.u32(static_cast<uint32_t>(pm.base.triangles.size()));
+  w.u32(static_cast<uint32_t>(pm.vertex_origin.size()));
+  w.u32(static_cast<uint32_t>(pm.collapses.size()));
+  for (const Vec3& p : pm.base.positions) w.f64(p.x), w.f64(p.y), w.f64(p.z);
+  for (const Tri& t : pm.base.triangles) w.u32(t[0]), w.u32(t[1]), w.u32(t[2]);
+  for (uint32_t o : pm.vertex_origin) w.u32(o);
+  for (const CollapseRecord& c : pm.collapses) {
+    w.u32(c.kept), w.u32(c.removed);
+    w.f64(c.position.x), w.f64(c.position.y), w.f64(c.position.z);
+    w.f64(c.bound);
+  }
+  for (uint32_t t : pm.triangles_after) w.u32(t);
+}
+
+PmPart decode_part(Reader& r, size_t index) {
+  PmPart part;
+  const std::string label = "part " + std::to_string(index);
+  part.name = r.text("name bytes");
+  part.material = r.text("material bytes");
+  for (double& v : part.transform) v = r.finite();
+  ProgressiveMesh& pm = part.pm;
+  const size_t counts_at = r.offset();
+  const uint32_t vertices = r.u32(), triangles = r.u32(), origins = r.u32(), collapses = r.u32();
+  if (origins != 0 && origins != vertices)
+    r.fail(counts_at + 8, label + ": vertex_origin has " + std::to_string(origins) + " entries for " +
+                              std::to_string(vertices) + " vertices");
+  // All sizes against what is left before allocating anything (64-bit arithmetic: no overflow).
+  const uint64_t body = uint64_t{vertices} * 24 + uint64_t{triangles} * 12 + uint64_t{origins} * 4 +
+                        uint64_t{collapses} * kCollapseBytes + (uint64_t{collapses} + 1) * 4;
+  r.need(body, 1, "bytes of mesh and collapses");
+
+  pm.base.positions.resize(vertices);
+  for (Vec3& p : pm.base.positions) p.x = r.finite(), p.y = r.finite(), p.z = r.finite();
+  pm.base.triangles.resize(triangles);
+  for (uint32_t t = 0; t < triangles; ++t)
+    for (uint32_t& v : pm.base.triangles[t]) {
+      const size_t at = r.offset();
+      v = r.u32();
+      if (v >= vertices)
+        r.fail(at, label + ": triangle " + std::to_string(t) + " uses vertex " + std::to_string(v) + " of " +
+                       std::to_string(vertices));
+    }
+  pm.vertex_origin.resize(origins);
+  for (uint32_t& o : pm.vertex_origin) {
+    const size_t at = r.offset();
+    o = r.u32();
+    if (o >= vertices) r.fail(at, label + ": vertex origin " + std::to_string(o) + " out of range");
+  }
+  pm.collapses.resize(collapses);
+  double previous = 0;
+  for (uint32_t k = 0; k < collapses; ++k) {
+    CollapseRecord& c = pm.collapses[k];
+    const size_t at = r.offset();
+    c.kept = r.u32();
+    c.removed = r.u32();
+    if (c.kept >= vertices || c.removed >= vertices || c.kept == c.removed)
+      r.fail(at, label + ": collapse " + std::to_string(k) + " joins vertices " + std::to_string(c.kept) + " and " +
+                     std::to_string(c.removed) + " of " + std::to_string(vertices));
+    c.position = {r.finite(), r.finite(), r.finite()};
+    const size_t bound_at = r.offset();
+    c.bound = r.finite();
+    if (c.bound < previous)
+      r.fail(bound_at, label + ": collapse " + std::to_string(k) + " bound " + std::to_string(c.bound) +
+                           " is below the previous one (bounds never decrease)");
+    previous = c.bound;
+  }
+  pm.triangles_after.resize(uint64_t{collapses} + 1);
+  for (size_t k = 0; k < pm.triangles_after.size(); ++k) {
+    const size_t at = r.offset();
+    const uint32_t t = r.u32();
+    const uint32_t limit = k == 0 ? triangles : pm.triangles_after[k - 1];
+    if (k == 0 ? t != triangles : t > limit)
+      r.fail(at, label + ": triangles_after[" + std::to_string(k) + "] = " + std::to_string(t) +
+                     (k == 0 ? " differs from the base's " : " exceeds the previous ") + std::to_string(limit));
+    pm.triangles_after[k] = t;
+  }
+  return part;
+}
+
+}  // namespace
+
+uint64_t fnv1a64(std::string_view bytes) {
+  uint64_t h = 0xcbf29ce484222325ull;  // FNV offset basis
+  for (char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;  // FNV prime
+  }
+  return h;
+}
+
+std::string encode_blpm(const PmFile& file) {
+  Writer payload;
+  for (const PmPart& part : file.parts) encode_part(payload, part);
+  Writer out;
+  out.bytes().append(kMagic, 4);
+  out.u32(kVersion);
+  out.u32(static_cast<uint32_t>(file.parts.size()));
+  out.u32(0);  // reserved flags
+  out.u64(payload.bytes().size());
+  out.u64(fnv1a64(payload.bytes()));
+  out.bytes() += payload.bytes();
+  return std::move(out.bytes());
+}
+
+PmFile decode_blpm(std::string_view bytes, const std::string& name) {
+  auto fail = [&name](size_t at, const std::string& reason) {
+    throw InputError(name, "byte " + std::to_string(at), reason);
+  };
+  if (bytes.size() < kHeaderBytes)
+    fail(bytes.size(), "truncated header: " + std::to_string(bytes.size()) + " of 32 bytes");
+  if (std::memcmp(bytes.data(), kMagic, 4) != 0) fail(0, "not a .blpm file (magic is not \"BLPM\")");
+  Reader header(bytes, 4, name);
+  const uint32_t version = header.u32();
+  if (version != kVersion) fail(4, "unsupported .blpm version " + std::to_string(version) + " (this reads 1)");
+  const uint32_t parts = header.u32();
+  if (header.u32() != 0) fail(12, "reserved flags are not 0");
+  const uint64_t payload = header.u64();
+  const uint64_t checksum = header.u64();
+  const uint64_t present = bytes.size() - kHeaderBytes;
+  if (payload != present)
+    fail(16, "payload of " + std::to_string(payload) + " bytes declared, " + std::to_string(present) +
+                 (payload > present ? " present (truncated file)" : " present (trailing bytes)"));
+  if (fnv1a64(bytes.substr(kHeaderBytes)) != checksum) fail(24, "checksum mismatch (the file is corrupted)");
+  if (parts > present / kMinPartBytes)
+    fail(8, std::to_string(parts) + " parts cannot fit in " + std::to_string(present) + " bytes");
+
+  PmFile file;
+  file.parts.reserve(parts);
+  Reader r(bytes, kHeaderBytes, name);
+  for (uint32_t i = 0; i < parts; ++i) file.parts.push_back(decode_part(r, i));
+  if (r.left() != 0) fail(r.offset(), std::to_string(r.left()) + " bytes after the last part");
+  return file;
+}
+
+void write_file_atomically(const std::filesystem::path& file, std::string_view bytes) {
+  // Same folder as the target so the rename stays on one file system and is atomic.
+  std::filesystem::path temp = file;
+  temp += ".tmp." + std::to_string(::getpid());
+  std::FILE* out = std::fopen(temp.c_str(), "wb");
+  if (!out) throw InputError(file.string(), "", std::string("cannot write: ") + std::strerror(errno));
+  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size();
+  std::string reason = ok ? "" : std::string("write failed: ") + std::strerror(errno);
+  if (std::fclose(out) != 0 && ok) ok = false, reason = std::string("write failed: ") + std::strerror(errno);
+  std::error_code ec;
+  if (ok) std::filesystem::rename(temp, file, ec);
+  if (ok && ec) ok = false, reason = "cannot rename temporary file: " + ec.message();
+  if (!ok) {
+    std::filesystem::remove(temp, ec);
+    throw InputError(file.string(), "", reason);
+  }
+}
+
+}  // namespace boundlod::detail
+
+namespace boundlod {
+
+void write_pm_file(const std::filesystem::path& file, const PmFile& pm) {
+  detail::write_file_atomically(file, detail::encode_blpm(pm));
+}
+
+PmFile read_pm_file(const std::filesystem::path& file) {
+  const detail::SourceFile source = detail::load_source(file);
+  return detail::decode_blpm(source.bytes, source.name);
+}
+
+}  // namespace boundlod

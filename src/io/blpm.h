@@ -1,0 +1,24 @@
+// boundlod — the progressive-mesh file (.blpm, docs/blpm.md) as bytes, and an atomic file write
+// shared by the writers in this folder (internal).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "boundlod/pm_file.h"
+
+namespace boundlod::detail {
+
+// FNV-1a, 64 bits, over `bytes` (the .blpm checksum).
+uint64_t fnv1a64(std::string_view bytes);
+
+std::string encode_blpm(const PmFile& file);
+// Validates everything before use; a problem is an InputError naming `name` and the byte offset.
+PmFile decode_blpm(std::string_view bytes, const std::string& name);
+
+// Writes `bytes` to a temporary file beside `file` and renames it over `file`; InputError on failure
+// (the temporary is removed).
+void write_file_atomically(const std::filesystem::path& file, std::string_view bytes);
+
+}  // namespace boundlod::detail

@@ -1,0 +1,189 @@
+// LOD chains sampled from a progressive mesh (§7.2): halving triangle counts, K levels, or chosen
+// bounds; each level's bound covers the float32 rounding of the file it will be written to.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "boundlod/error.h"
+#include "boundlod/lod.h"
+
+namespace boundlod {
+namespace {
+
+// Largest distance between a position and its float32 rounding: what a writer adds to the bound.
+double float_rounding(const Mesh& m) {
+  double worst = 0;
+  for (const Vec3& p : m.positions) {
+    const Vec3 f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+    worst = std::max(worst, length(p - f));
+  }
+  return worst;
+}
+
+double diagonal_of(const Mesh& m) {
+  if (m.positions.empty()) return 0;
+  Vec3 lo = m.positions[0], hi = lo;
+  for (const Vec3& p : m.positions)
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  return length(hi - lo);
+}
+
+void check_options(const LodOptions& o) {
+  const ViewParams& v = o.view;
+  if (!(v.pixels > 0) || !std::isfinite(v.pixels)) throw UsageError("the pixel tolerance must be > 0");
+  if (!(v.fov_degrees > 0 && v.fov_degrees < 180)) throw UsageError("the field of view must be in (0, 180) degrees");
+  if (!(v.height_pixels > 0) || !std::isfinite(v.height_pixels)) throw UsageError("the viewport height must be > 0");
+  if (o.levels && !o.errors.empty()) throw UsageError("choose either a number of levels or a list of errors");
+  for (double e : o.errors)
+    if (!(e >= 0) || !std::isfinite(e)) throw UsageError("LOD errors must be finite and ≥ 0");
+}
+
+LodLevel make_level(const ProgressiveMesh& pm, size_t steps) {
+  LodLevel level;
+  level.steps = steps;
+  level.mesh = extract_steps(pm, steps);
+  level.triangles = static_cast<uint32_t>(level.mesh.triangles.size());
+  level.bound = bound_after(pm, steps) + float_rounding(level.mesh);
+  return level;
+}
+
+// Step counts of the halving chain: targets ⌈n/2⌉, ⌈n/4⌉ … (each the ceiling of half the
+// previous target), until `levels` levels or, when levels = 0, past `min_triangles`.
+std::vector<size_t> halving_steps(const ProgressiveMesh& pm, uint32_t n, const LodOptions& o) {
+  std::vector<size_t> steps;
+  uint32_t target = n, previous = n;
+  while (true) {
+    const size_t count = steps.size() + 1;  // levels so far, level 0 included
+    if (o.levels ? count >= o.levels : previous <= o.min_triangles) break;
+    if (target <= 1) break;
+    target = (target + 1) / 2;
+    const size_t k = steps_for_triangles(pm, target);
+    const uint32_t reached = pm.triangles_after[k];
+    if (reached >= previous) break;  // the progressive mesh cannot go further
+    steps.push_back(k);
+    previous = reached;
+  }
+  return steps;
+}
+
+// For each e (ascending): the most collapses whose bound, rounding included, is ≤ e.
+std::vector<size_t> error_steps(const ProgressiveMesh& pm, std::vector<double> errors) {
+  std::sort(errors.begin(), errors.end());
+  std::vector<size_t> steps;
+  const size_t total = pm.collapses.size();
+  for (double e : errors) {
+    // Bounds are non-decreasing in k: the first k whose bound exceeds e, minus one.
+    auto it = std::partition_point(pm.collapses.begin(), pm.collapses.end(),
+                                   [e](const CollapseRecord& c) { return c.bound <= e; });
+    size_t k = static_cast<size_t>(it - pm.collapses.begin());
+    // The rounding may push it over; step back to an earlier mesh (rarely more than once).
+    while (k > 0 && bound_after(pm, k) + float_rounding(extract_steps(pm, k)) > e) --k;
+    if (k == 0 || k > total) continue;
+    if (!steps.empty() && pm.triangles_after[k] >= pm.triangles_after[steps.back()]) continue;
+    steps.push_back(k);
+  }
+  return steps;
+}
+
+// ~64 points per decade of the triangle count, both ends included.
+std::vector<std::pair<uint32_t, double>> sample_continuum(const ProgressiveMesh& pm) {
+  std::vector<std::pair<uint32_t, double>> out;
+  const size_t total = pm.collapses.size();
+  double last_log = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k <= total; ++k) {
+    const uint32_t t = pm.triangles_after[k];
+    const double lg = std::log10(std::max<uint32_t>(t, 1));
+    if (k == total || last_log - lg >= 1.0 / 64) {
+      out.emplace_back(t, bound_after(pm, k));
+      last_log = lg;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+BoundingSphere bounding_sphere(const Mesh& mesh) {
+  BoundingSphere s;
+  if (mesh.positions.empty()) return s;
+  std::vector<char> used(mesh.positions.size(), 0);
+  for (const Tri& t : mesh.triangles)
+    for (uint32_t v : t) used[v] = 1;
+  Vec3 lo{}, hi{};
+  bool any = false;
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    if (!used[i]) continue;
+    const Vec3& p = mesh.positions[i];
+    if (!any) lo = hi = p, any = true;
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+  }
+  s.center = 0.5 * (lo + hi);
+  for (size_t i = 0; i < mesh.positions.size(); ++i)
+    if (used[i]) s.radius = std::max(s.radius, length(mesh.positions[i] - s.center));
+  return s;
+}
+
+double switch_distance(double bound, double radius, const ViewParams& view) {
+  if (bound <= 0) return 0;
+  const double half = std::tan(view.fov_degrees * std::numbers::pi / 360);
+  return bound * view.height_pixels / (2 * view.pixels * half) + radius;
+}
+
+double projected_pixels(double bound, double distance, double radius, const ViewParams& view) {
+  const double half = std::tan(view.fov_degrees * std::numbers::pi / 360);
+  const double depth = distance - radius;
+  if (depth <= 0) return std::numeric_limits<double>::infinity();
+  return bound * view.height_pixels / (2 * depth * half);
+}
+
+double screen_coverage(double distance, double radius, const ViewParams& view) {
+  const double half = std::tan(view.fov_degrees * std::numbers::pi / 360);
+  if (distance <= 0) return std::numeric_limits<double>::infinity();
+  return radius / (distance * half);
+}
+
+uint64_t total_triangles(const LodChain& chain) {
+  uint64_t sum = 0;
+  for (const LodLevel& l : chain.levels) sum += l.triangles;
+  return sum;
+}
+
+LodChain build_lod_chain(const Mesh& input, const ProgressiveMesh& pm, const LodOptions& options) {
+  check_options(options);
+  if (pm.triangles_after.size() != pm.collapses.size() + 1)
+    throw UsageError("progressive mesh: triangles_after must have one entry per collapse plus one");
+  LodChain chain;
+  chain.view = options.view;
+  chain.sphere = bounding_sphere(input);
+  chain.bbox_diagonal = diagonal_of(input);
+  chain.input_triangles = static_cast<uint32_t>(input.triangles.size());
+
+  LodLevel first;
+  first.mesh = input;
+  first.triangles = chain.input_triangles;
+  first.bound = float_rounding(input);
+  chain.levels.push_back(std::move(first));
+
+  const std::vector<size_t> steps = options.errors.empty() ? halving_steps(pm, chain.input_triangles, options)
+                                                           : error_steps(pm, options.errors);
+  for (size_t k : steps) {
+    LodLevel level = make_level(pm, k);
+    if (level.triangles >= chain.levels.back().triangles) break;
+    chain.levels.push_back(std::move(level));
+  }
+  for (size_t i = 0; i < chain.levels.size(); ++i) {
+    LodLevel& l = chain.levels[i];
+    l.index = static_cast<uint32_t>(i);
+    // Rounding differs per level, so a coarser level could end a hair below a finer one; a larger
+    // upper bound is still a bound, and monotone bounds give monotone switching distances.
+    if (i > 0) l.bound = std::max(l.bound, chain.levels[i - 1].bound);
+    l.bound_relative = chain.bbox_diagonal > 0 ? l.bound / chain.bbox_diagonal : 0;
+    if (i == 0) continue;  // the input is used from distance 0, at any coverage
+    l.switch_distance = switch_distance(l.bound, chain.sphere.radius, chain.view);
+    l.screen_coverage = screen_coverage(l.switch_distance, chain.sphere.radius, chain.view);
+  }
+  chain.continuum = sample_continuum(pm);
+  return chain;
+}
+
+}  // namespace boundlod
