@@ -4,4 +4,8 @@ target_sources(boundlod_cli PRIVATE
   cmd_simplify.cpp
   cmd_info.cpp
   cmd_measure.cpp
+  cmd_lod.cpp
+  cmd_pm.cpp
+  cmd_extract.cpp
+  progress.cpp
 )

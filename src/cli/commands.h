@@ -14,5 +14,8 @@ void add_demo_command(CLI::App& app, Context& ctx);
 void add_info_command(CLI::App& app, Context& ctx);
 void add_measure_command(CLI::App& app, Context& ctx);
 void add_simplify_command(CLI::App& app, Context& ctx);
+void add_lod_command(CLI::App& app, Context& ctx);
+void add_pm_command(CLI::App& app, Context& ctx);
+void add_extract_command(CLI::App& app, Context& ctx);
 
 }  // namespace boundlod::cli

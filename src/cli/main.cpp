@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   boundlod::cli::add_info_command(app, ctx);
   boundlod::cli::add_measure_command(app, ctx);
   boundlod::cli::add_simplify_command(app, ctx);
+  boundlod::cli::add_lod_command(app, ctx);
+  boundlod::cli::add_pm_command(app, ctx);
+  boundlod::cli::add_extract_command(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

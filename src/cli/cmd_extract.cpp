@@ -1,0 +1,118 @@
+// `boundlod extract IN.blpm -o OUT (--triangles N | --error E[%])`: any level of the stored
+// continuum, as .obj or .ply, with its guaranteed bound (float32 rounding included).
+#include <fmt/core.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "boundlod/error.h"
+#include "boundlod/io.h"
+#include "boundlod/pm_file.h"
+#include "boundlod/simplify.h"
+#include "cli/commands.h"
+
+namespace boundlod::cli {
+namespace {
+
+struct ExtractArgs {
+  std::string input, output, error;
+  uint32_t triangles = 0;
+  bool has_triangles = false, json = false, quiet = false;
+};
+
+double diagonal_of(const Mesh& m) {
+  if (m.positions.empty()) return 0;
+  Vec3 lo = m.positions[0], hi = lo;
+  for (const Vec3& p : m.positions)
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  return length(hi - lo);
+}
+
+// Most collapses whose bound is ≤ e (bounds never decrease along the continuum).
+size_t steps_for_error(const ProgressiveMesh& pm, double e) {
+  auto it = std::partition_point(pm.collapses.begin(), pm.collapses.end(),
+                                 [e](const CollapseRecord& c) { return c.bound <= e; });
+  return static_cast<size_t>(it - pm.collapses.begin());
+}
+
+void run(const ExtractArgs& args) {
+  const PmFile file = read_pm_file(args.input);
+  uint64_t total = 0;
+  for (const PmPart& p : file.parts) total += p.pm.triangles_after.front();
+  Scene out;
+  std::vector<double> bounds;
+  for (const PmPart& p : file.parts) {
+    const ProgressiveMesh& pm = p.pm;
+    size_t steps = 0;
+    if (args.has_triangles) {
+      // Several parts share the budget in proportion to their size.
+      const uint64_t n = pm.triangles_after.front();
+      const auto target = file.parts.size() == 1 || total == 0
+                              ? args.triangles
+                              : static_cast<uint32_t>((uint64_t{args.triangles} * n + total - 1) / total);
+      steps = steps_for_triangles(pm, target);
+    } else {
+      const bool percent = args.error.back() == '%';
+      const std::string number = percent ? args.error.substr(0, args.error.size() - 1) : args.error;
+      size_t used = 0;
+      double e = -1;
+      try {
+        e = std::stod(number, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != number.size() || !(e >= 0) || !std::isfinite(e))
+        throw UsageError("--error expects a non-negative number or a percentage like 0.5%, not '" + args.error + "'");
+      if (percent) e = e / 100 * diagonal_of(pm.base);
+      steps = steps_for_error(pm, e);
+    }
+    Part part;
+    part.name = p.name;
+    part.material = p.material;
+    part.transform = p.transform;
+    part.mesh = extract_steps(pm, steps);
+    out.parts.push_back(std::move(part));
+    bounds.push_back(bound_after(pm, steps));
+  }
+  const WriteReport written = write_scene(args.output, out);
+  double bound = 0;
+  uint64_t triangles = 0;
+  for (size_t i = 0; i < out.parts.size(); ++i) {
+    bound = std::max(bound, bounds[i]);
+    triangles += out.parts[i].mesh.triangles.size();
+  }
+  bound += written.max_rounding;  // the file holds float32
+  if (args.json) {
+    fmt::print("{}\n", nlohmann::ordered_json{{"input", args.input},
+                                              {"output", args.output},
+                                              {"input_triangles", total},
+                                              {"triangles", triangles},
+                                              {"bound", bound}}
+                           .dump(2));
+  } else if (!args.quiet) {
+    fmt::print("{} -> {}: {} -> {} triangles, guaranteed bound {:.6g}\n", args.input, args.output, total, triangles,
+               bound);
+  }
+}
+
+}  // namespace
+
+void add_extract_command(CLI::App& app, Context& ctx) {
+  auto* cmd = app.add_subcommand("extract", "Rebuild one LOD from a .blpm progressive mesh");
+  static ExtractArgs args;
+  cmd->add_option("IN", args.input, "Input .blpm file")->required();
+  cmd->add_option("-o,--output", args.output, "Output mesh (.obj or .ply)")->required();
+  auto* tri = cmd->add_option("--triangles", args.triangles, "Target triangle count (shared by the parts)");
+  auto* err = cmd->add_option("--error", args.error, "Largest bound: model units, or % of each part's bbox diagonal");
+  tri->excludes(err);
+  cmd->add_flag("--json", args.json, "Print one JSON object");
+  cmd->add_flag("--quiet", args.quiet, "Print nothing");
+  cmd->callback([&ctx, tri] {
+    args.has_triangles = tri->count() > 0;
+    if (!args.has_triangles && args.error.empty()) throw UsageError("extract needs --triangles or --error");
+    run(args);
+    ctx.exit_code = 0;
+  });
+}
+
+}  // namespace boundlod::cli

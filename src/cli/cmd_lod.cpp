@@ -1,0 +1,283 @@
+// `boundlod lod IN -o OUT.glb [--levels K | --errors e1,e2,…] [--pixels P] [--fov DEG] [--height PX]
+// [--format glb|obj|ply] [--report report.json] [--measure] [--json] [--quiet|--verbose]`:
+// each part simplified on its own, sampled into an LOD chain with switching distances (§7.2).
+#include <fmt/core.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "boundlod/error.h"
+#include "boundlod/io.h"
+#include "boundlod/lod.h"
+#include "boundlod/measure.h"
+#include "boundlod/simplify.h"
+#include "cli/commands.h"
+#include "cli/progress.h"
+#include "io/blpm.h"
+
+namespace boundlod::cli {
+namespace {
+
+struct LodArgs {
+  std::string input, output, errors, format, report;
+  uint32_t levels = 0, min_triangles = 64;
+  double pixels = 1, fov = 45, height = 1080;
+  bool measure = false, json = false, quiet = false, verbose = false;
+};
+
+// "0.01,0.5%,2": model units, or percentages of the part's bbox diagonal.
+struct ErrorSpec {
+  double value;
+  bool percent;
+};
+
+std::vector<ErrorSpec> parse_errors(const std::string& text) {
+  std::vector<ErrorSpec> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const bool percent = !item.empty() && item.back() == '%';
+    const std::string number = percent ? item.substr(0, item.size() - 1) : item;
+    size_t used = 0;
+    double v = -1;
+    try {
+      v = std::stod(number, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != number.size() || !(v >= 0) || !std::isfinite(v))
+      throw UsageError("--errors expects non-negative numbers or percentages like 0.5%, separated by commas; not '" +
+                       item + "'");
+    out.push_back({v, percent});
+  }
+  if (out.empty()) throw UsageError("--errors is empty");
+  return out;
+}
+
+// The simplifier's target: the last halving target the chain will ask for (⌈n/2⌉ repeatedly).
+uint32_t halving_target(uint32_t n, const LodArgs& args) {
+  uint32_t t = n;
+  for (uint32_t level = 1; args.levels ? level < args.levels : t > args.min_triangles; ++level) {
+    if (t <= 1) break;
+    t = (t + 1) / 2;
+  }
+  return t;
+}
+
+double diagonal_of(const Mesh& m) {
+  if (m.positions.empty()) return 0;
+  Vec3 lo = m.positions[0], hi = lo;
+  for (const Vec3& p : m.positions)
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  return length(hi - lo);
+}
+
+// The level as the file holds it (float32 positions), so the measured distance is the file's.
+Mesh as_written(const Mesh& m) {
+  Mesh r;
+  r.triangles = m.triangles;
+  r.positions.reserve(m.positions.size());
+  for (const Vec3& p : m.positions)
+    r.positions.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)});
+  return r;
+}
+
+nlohmann::ordered_json number_or_null(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
+
+nlohmann::ordered_json report_json(const LodArgs& args, const LodScene& scene,
+                                   const std::vector<std::vector<double>>& measured, double seconds) {
+  nlohmann::ordered_json parts = nlohmann::ordered_json::array();
+  uint64_t input = 0, total = 0;
+  for (size_t p = 0; p < scene.parts.size(); ++p) {
+    const LodChain& c = scene.parts[p].chain;
+    input += c.input_triangles;
+    total += total_triangles(c);
+    nlohmann::ordered_json levels = nlohmann::ordered_json::array();
+    for (const LodLevel& l : c.levels) {
+      nlohmann::ordered_json j{{"level", l.index},
+                               {"triangles", l.triangles},
+                               {"steps", l.steps},
+                               {"bound", l.bound},
+                               {"bound_relative", l.bound_relative},
+                               {"switch_distance", l.switch_distance},
+                               {"screen_coverage", number_or_null(l.screen_coverage)}};
+      if (p < measured.size()) j["measured"] = measured[p][l.index];
+      levels.push_back(j);
+    }
+    parts.push_back({{"name", scene.parts[p].name},
+                     {"input_triangles", c.input_triangles},
+                     {"total_triangles", total_triangles(c)},
+                     {"bbox_diagonal", c.bbox_diagonal},
+                     {"sphere", {{"center", {c.sphere.center.x, c.sphere.center.y, c.sphere.center.z}},
+                                 {"radius", c.sphere.radius}}},
+                     {"levels", levels}});
+  }
+  return {{"input", args.input},
+          {"output", args.output},
+          {"view", {{"pixels", args.pixels}, {"fov_degrees", args.fov}, {"height_pixels", args.height}}},
+          {"screen_coverage", "fraction of the viewport height covered by the bounding sphere's diameter at the "
+                              "level's switch distance: r / (D tan(fov/2)); a level is used while the coverage is "
+                              "at most this (docs/lod.md)"},
+          {"input_triangles", input},
+          {"total_triangles", total},
+          {"seconds", seconds},
+          {"parts", parts}};
+}
+
+void print_table(const LodScene& scene, const std::vector<std::vector<double>>& measured) {
+  fmt::print("{:<20} {:>5} {:>10} {:>12} {:>9} {:>12} {:>10}{}\n", "part", "level", "triangles", "bound",
+             "% diag", "switch dist", "coverage", measured.empty() ? "" : "     measured");
+  for (size_t p = 0; p < scene.parts.size(); ++p)
+    for (const LodLevel& l : scene.parts[p].chain.levels) {
+      std::string name = scene.parts[p].name.substr(0, 20);
+      fmt::print("{:<20} {:>5} {:>10} {:>12.5g} {:>9.4f} {:>12.5g} {:>10}", name, l.index, l.triangles, l.bound,
+                 100 * l.bound_relative, l.switch_distance,
+                 std::isfinite(l.screen_coverage) ? fmt::format("{:.4g}", l.screen_coverage) : "-");
+      if (p < measured.size()) fmt::print(" {:>12.5g}", measured[p][l.index]);
+      fmt::print("\n");
+    }
+}
+
+void run(const LodArgs& args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string format = args.format;
+  if (format.empty()) {
+    std::string ext = std::filesystem::path(args.output).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    format = ext == ".obj" ? "obj" : ext == ".ply" ? "ply" : "glb";
+  }
+  const std::vector<ErrorSpec> errors = args.errors.empty() ? std::vector<ErrorSpec>{} : parse_errors(args.errors);
+  const Verbosity verbosity = args.quiet ? Verbosity::Quiet : args.verbose ? Verbosity::Verbose : Verbosity::Normal;
+
+  Scene scene = read_scene(args.input);
+  LodScene out;
+  out.materials = scene.materials;
+  out.texture_dir = std::filesystem::path(args.input).parent_path();
+  out.parts.resize(scene.parts.size());
+
+  // Parts are independent: simplify them in parallel (the simplifier is re-entrant).
+  Progress bar("lod: simplify", scene.parts.size(), verbosity);
+  tbb::parallel_for(size_t{0}, scene.parts.size(), [&](size_t i) {
+    const Part& part = scene.parts[i];
+    const auto n = static_cast<uint32_t>(part.mesh.triangles.size());
+    LodOptions lo;
+    lo.levels = args.levels;
+    lo.min_triangles = args.min_triangles;
+    lo.view = {args.pixels, args.fov, args.height};
+    SimplifyOptions so;
+    if (errors.empty()) {
+      so.target_triangles = halving_target(n, args);
+    } else {
+      const double diagonal = diagonal_of(part.mesh);
+      double largest = 0;
+      for (const ErrorSpec& e : errors) {
+        lo.errors.push_back(e.percent ? e.value / 100 * diagonal : e.value);
+        largest = std::max(largest, lo.errors.back());
+      }
+      so.max_error = largest;
+    }
+    ProgressiveMesh pm;
+    if (n > 0) {
+      pm = simplify(part.mesh, so).pm;
+    } else {
+      pm.base = part.mesh;
+      pm.triangles_after = {0};
+    }
+    LodPart& lp = out.parts[i];
+    lp.name = part.name;
+    lp.material = part.material;
+    lp.transform = part.transform;
+    lp.chain = build_lod_chain(part.mesh, pm, lo);
+    bar.advance(1, part.name);
+  });
+  bar.finish();
+
+  std::vector<std::filesystem::path> written;
+  if (format == "glb") {
+    write_lod_glb(args.output, out);
+    written.push_back(args.output);
+  } else {
+    std::filesystem::path base = args.output;
+    base.replace_extension("." + format);
+    written = write_lod_levels(base, out);
+  }
+
+  std::vector<std::vector<double>> measured;
+  if (args.measure) {
+    size_t levels = 0;
+    for (const LodPart& p : out.parts) levels += p.chain.levels.size();
+    Progress mbar("lod: measure", levels, verbosity);
+    measured.resize(out.parts.size());
+    for (size_t p = 0; p < out.parts.size(); ++p) {
+      const Mesh& input = scene.parts[p].mesh;
+      for (const LodLevel& l : out.parts[p].chain.levels) {
+        measured[p].push_back(measure_hausdorff(as_written(l.mesh), input).hausdorff);
+        mbar.advance(1, out.parts[p].name + " level " + std::to_string(l.index));
+      }
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  if (!args.report.empty()) {
+    const nlohmann::ordered_json j = report_json(args, out, measured, seconds);
+    detail::write_file_atomically(args.report, j.dump(2) + "\n");
+    std::filesystem::path svg = args.report;
+    svg.replace_extension(".svg");
+    detail::write_file_atomically(svg, lod_report_svg(out, measured));
+    if (verbosity == Verbosity::Verbose) fmt::print(stderr, "report: {} and {}\n", args.report, svg.string());
+  }
+  if (args.json) {
+    fmt::print("{}\n", report_json(args, out, measured, seconds).dump(2));
+    return;
+  }
+  if (verbosity == Verbosity::Quiet) return;
+  uint64_t input = 0, total = 0;
+  for (const LodPart& p : out.parts) input += p.chain.input_triangles, total += total_triangles(p.chain);
+  fmt::print("{} -> {}: {} part(s), {} input triangles, {} in all levels ({:.3f}x) in {:.2f} s\n", args.input,
+             written.size() == 1 ? written[0].string() : fmt::format("{} files", written.size()), out.parts.size(),
+             input, total, input ? static_cast<double>(total) / static_cast<double>(input) : 0.0, seconds);
+  fmt::print("switching for {} px at {} deg vertical FOV, {} px viewport height\n", args.pixels, args.fov,
+             args.height);
+  print_table(out, measured);
+  if (verbosity == Verbosity::Verbose)
+    for (const auto& f : written) fmt::print("wrote {}\n", f.string());
+}
+
+}  // namespace
+
+void add_lod_command(CLI::App& app, Context& ctx) {
+  auto* cmd = app.add_subcommand("lod", "Build an LOD chain with guaranteed switching distances (glTF MSFT_lod)");
+  static LodArgs args;
+  cmd->add_option("IN", args.input, "Input mesh (.obj .ply .off .stl .gltf .glb)")->required();
+  cmd->add_option("-o,--output", args.output, "Output: .glb, or a base name for --format obj|ply")->required();
+  auto* levels = cmd->add_option("--levels", args.levels, "Number of levels, the input included (default: halve "
+                                                          "down to --min-triangles)")
+                     ->check(CLI::Range(1u, 64u));
+  auto* errors = cmd->add_option("--errors", args.errors, "Bounds of the levels: e1,e2,… in model units or % of the "
+                                                          "part's bbox diagonal");
+  levels->excludes(errors);
+  cmd->add_option("--min-triangles", args.min_triangles, "Halving stops at the first level with at most this many")
+      ->check(CLI::Range(1u, 1u << 31));
+  cmd->add_option("--pixels", args.pixels, "Screen-space tolerance in pixels")->check(CLI::PositiveNumber);
+  cmd->add_option("--fov", args.fov, "Vertical field of view in degrees")->check(CLI::Range(0.001, 179.999));
+  cmd->add_option("--height", args.height, "Viewport height in pixels")->check(CLI::PositiveNumber);
+  cmd->add_option("--format", args.format, "glb (one file, MSFT_lod), or obj/ply (one file per level)")
+      ->check(CLI::IsMember({"glb", "obj", "ply"}));
+  cmd->add_option("--report", args.report, "Write a JSON report here, and the plot beside it (.svg)");
+  cmd->add_flag("--measure", args.measure, "Measure each level's Hausdorff distance to the input (independent)");
+  cmd->add_flag("--json", args.json, "Print the report as JSON instead of the table");
+  auto* quiet = cmd->add_flag("--quiet", args.quiet, "No progress bar and no table");
+  auto* verbose = cmd->add_flag("--verbose", args.verbose, "More detail");
+  quiet->excludes(verbose);
+  cmd->callback([&ctx] {
+    run(args);
+    ctx.exit_code = 0;
+  });
+}
+
+}  // namespace boundlod::cli

@@ -1,0 +1,87 @@
+// `boundlod pm IN -o OUT.blpm [--triangles N] [--error E]`: every part's whole progressive mesh
+// (base mesh + every collapse with its bound) as one .blpm file (docs/blpm.md).
+#include <fmt/core.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "boundlod/error.h"
+#include "boundlod/io.h"
+#include "boundlod/pm_file.h"
+#include "boundlod/simplify.h"
+#include "cli/commands.h"
+#include "cli/progress.h"
+
+namespace boundlod::cli {
+namespace {
+
+struct PmArgs {
+  std::string input, output;
+  uint32_t triangles = 0;
+  double error = std::numeric_limits<double>::infinity();
+  bool json = false, quiet = false;
+};
+
+void run(const PmArgs& args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Scene scene = read_scene(args.input);
+  PmFile file;
+  file.parts.resize(scene.parts.size());
+  Progress bar("pm: simplify", scene.parts.size(), args.quiet ? Verbosity::Quiet : Verbosity::Normal);
+  tbb::parallel_for(size_t{0}, scene.parts.size(), [&](size_t i) {
+    const Part& part = scene.parts[i];
+    PmPart& out = file.parts[i];
+    out.name = part.name;
+    out.material = part.material;
+    out.transform = part.transform;
+    if (part.mesh.triangles.empty()) {
+      out.pm.base = part.mesh;
+      out.pm.triangles_after = {0};
+    } else {
+      out.pm = simplify(part.mesh, {.target_triangles = args.triangles, .max_error = args.error}).pm;
+    }
+    bar.advance(1, part.name);
+  });
+  bar.finish();
+  write_pm_file(args.output, file);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (args.json) {
+    nlohmann::ordered_json parts = nlohmann::ordered_json::array();
+    for (const PmPart& p : file.parts)
+      parts.push_back({{"name", p.name},
+                       {"triangles", p.pm.triangles_after.front()},
+                       {"coarsest_triangles", p.pm.triangles_after.back()},
+                       {"collapses", p.pm.collapses.size()},
+                       {"coarsest_bound", bound_after(p.pm, p.pm.collapses.size())}});
+    fmt::print("{}\n", nlohmann::ordered_json{{"output", args.output}, {"seconds", seconds}, {"parts", parts}}.dump(2));
+  } else if (!args.quiet) {
+    fmt::print("{} -> {}: {} part(s) in {:.2f} s\n", args.input, args.output, file.parts.size(), seconds);
+    for (const PmPart& p : file.parts)
+      fmt::print("  {}: {} -> {} triangles in {} collapses, coarsest bound {:.6g}\n", p.name,
+                 p.pm.triangles_after.front(), p.pm.triangles_after.back(), p.pm.collapses.size(),
+                 bound_after(p.pm, p.pm.collapses.size()));
+  }
+}
+
+}  // namespace
+
+void add_pm_command(CLI::App& app, Context& ctx) {
+  auto* cmd = app.add_subcommand("pm", "Store the whole progressive mesh (every collapse and bound) as .blpm");
+  static PmArgs args;
+  cmd->add_option("IN", args.input, "Input mesh (.obj .ply .off .stl .gltf .glb)")->required();
+  cmd->add_option("-o,--output", args.output, "Output .blpm file")->required();
+  cmd->add_option("--triangles", args.triangles, "Stop the continuum at this many triangles per part (default: "
+                                                 "as far as the simplifier goes)");
+  cmd->add_option("--error", args.error, "Stop the continuum before the bound exceeds this (model units)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", args.json, "Print one JSON object");
+  cmd->add_flag("--quiet", args.quiet, "No progress bar and no summary");
+  cmd->callback([&ctx] {
+    run(args);
+    ctx.exit_code = 0;
+  });
+}
+
+}  // namespace boundlod::cli

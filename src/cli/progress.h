@@ -1,0 +1,46 @@
+// boundlod — a small progress bar on stderr, for work that takes more than about a second.
+//
+//   Progress bar("simplify", parts.size(), verbosity);
+//   for (...) { ...; bar.advance(1, part.name); }
+//   bar.finish();
+//
+// It draws only when stderr is a terminal (isatty) and the verbosity is not Quiet, and only once
+// the work has run for kDelay, so fast commands and pipes stay clean. Thread-safe `advance`.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <mutex>
+#include <string>
+#include <string_view>
+
+namespace boundlod::cli {
+
+enum class Verbosity { Quiet, Normal, Verbose };
+
+class Progress {
+ public:
+  Progress(std::string label, std::size_t total, Verbosity verbosity);
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  // `done` more units finished; `detail` names what is being worked on (shown when it fits).
+  void advance(std::size_t done = 1, std::string_view detail = {});
+  // Erases the bar (if drawn); called by the destructor too.
+  void finish();
+
+  // Whether stderr is a terminal (false when piped or redirected).
+  static bool terminal();
+
+ private:
+  void draw(std::string_view detail);
+
+  std::string label_;
+  std::size_t total_, done_ = 0;
+  bool enabled_, drawn_ = false;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+  std::mutex mutex_;
+};
+
+}  // namespace boundlod::cli
