@@ -40,8 +40,8 @@ struct LodOptions {
   uint32_t min_triangles = 64;
   // Non-empty: instead of halving, one level per bound e: the coarsest mesh of the continuum whose
   // bound (rounding included) is ≤ e. Level 0 (the input) is always first.
-  std::vector<double> errors;
-  ViewParams view;
+  std::vector<double> errors{};
+  ViewParams view{};
 };
 
 struct BoundingSphere {
@@ -67,7 +67,7 @@ struct LodChain {
   BoundingSphere sphere;         // of the input; shared by all levels
   double bbox_diagonal = 0;      // of the input
   uint32_t input_triangles = 0;
-  ViewParams view;
+  ViewParams view{};
   // The whole continuum, sampled: (triangles, guaranteed bound) after k collapses, for k spread
   // evenly on a log scale of the triangle count (plots; no rounding added).
   std::vector<std::pair<uint32_t, double>> continuum;

@@ -1,0 +1,166 @@
+// The .blpm progressive-mesh file: bit-identical round trip, and every kind of damage is an
+// InputError that names a byte offset.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <fstream>
+#include <sstream>
+
+#include "boundlod/error.h"
+#include "boundlod/pm_file.h"
+#include "io/blpm.h"
+#include "lod/lod_test_util.h"
+#include "support/models.h"
+
+namespace boundlod {
+namespace {
+
+PmFile torus_file() {
+  const auto& t = test::simplified_torus(16);
+  PmFile f;
+  f.parts.push_back({"torus", "steel", {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 1, 2, 3, 1}, t.pm});
+  f.parts.push_back({"sphere", "", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, test::simplified_sphere().pm});
+  return f;
+}
+
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return std::bit_cast<uint64_t>(a.x) == std::bit_cast<uint64_t>(b.x) &&
+         std::bit_cast<uint64_t>(a.y) == std::bit_cast<uint64_t>(b.y) &&
+         std::bit_cast<uint64_t>(a.z) == std::bit_cast<uint64_t>(b.z);
+}
+
+void expect_identical(const Mesh& a, const Mesh& b) {
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  for (size_t i = 0; i < a.positions.size(); ++i) ASSERT_TRUE(same_bits(a.positions[i], b.positions[i])) << i;
+  EXPECT_EQ(a.triangles, b.triangles);
+}
+
+std::string read_bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_bytes(const std::filesystem::path& p, const std::string& bytes) {
+  std::ofstream(p, std::ios::binary) << bytes;
+}
+
+TEST(Blpm, RoundTripExtractsBitIdenticalMeshes) {
+  const auto dir = test::temp_dir();
+  const PmFile original = torus_file();
+  write_pm_file(dir / "t.blpm", original);
+  const PmFile back = read_pm_file(dir / "t.blpm");
+  ASSERT_EQ(back.parts.size(), 2u);
+  for (size_t p = 0; p < 2; ++p) {
+    const PmPart &a = original.parts[p], &b = back.parts[p];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.material, b.material);
+    EXPECT_EQ(a.transform, b.transform);
+    EXPECT_EQ(a.pm.vertex_origin, b.pm.vertex_origin);
+    EXPECT_EQ(a.pm.triangles_after, b.pm.triangles_after);
+    ASSERT_EQ(a.pm.collapses.size(), b.pm.collapses.size());
+    for (size_t k = 0; k < a.pm.collapses.size(); ++k) {
+      EXPECT_EQ(a.pm.collapses[k].kept, b.pm.collapses[k].kept);
+      EXPECT_EQ(a.pm.collapses[k].removed, b.pm.collapses[k].removed);
+      EXPECT_TRUE(same_bits(a.pm.collapses[k].position, b.pm.collapses[k].position));
+      EXPECT_EQ(std::bit_cast<uint64_t>(a.pm.collapses[k].bound), std::bit_cast<uint64_t>(b.pm.collapses[k].bound));
+    }
+    const uint32_t n = a.pm.triangles_after.front();
+    for (uint32_t target : {n, n / 2, n / 5, n / 17, 1u}) {
+      SCOPED_TRACE("part " + std::to_string(p) + " target " + std::to_string(target));
+      expect_identical(extract_lod(a.pm, target), extract_lod(b.pm, target));
+    }
+  }
+  // Deterministic bytes: writing what was read gives the same file.
+  EXPECT_EQ(detail::encode_blpm(back), read_bytes(dir / "t.blpm"));
+}
+
+TEST(Blpm, EveryCorruptedByteIsAnInputErrorWithAnOffset) {
+  const std::string good = detail::encode_blpm(torus_file());
+  const size_t stride = std::max<size_t>(1, good.size() / 400);
+  for (size_t at = 0; at < good.size(); at += (at < 64 ? 1 : stride)) {
+    std::string bad = good;
+    bad[at] = static_cast<char>(bad[at] ^ 0x5a);
+    try {
+      detail::decode_blpm(bad, "t.blpm");
+      ADD_FAILURE() << "byte " << at << " corrupted but accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().rfind("byte ", 0), 0u) << e.what();
+    }
+  }
+}
+
+TEST(Blpm, EveryTruncationIsAnInputError) {
+  const auto dir = test::temp_dir();
+  const std::string good = detail::encode_blpm(torus_file());
+  for (size_t n : {size_t{0}, size_t{3}, size_t{31}, size_t{32}, size_t{33}, good.size() / 2, good.size() - 1}) {
+    write_bytes(dir / "cut.blpm", good.substr(0, n));
+    EXPECT_THROW(read_pm_file(dir / "cut.blpm"), InputError) << n << " bytes";
+  }
+  try {
+    detail::decode_blpm(good.substr(0, good.size() - 9), "cut.blpm");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "byte 16");
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Blpm, HeaderProblemsNameTheirField) {
+  std::string good = detail::encode_blpm(torus_file());
+  std::string magic = good;
+  magic[0] = 'X';
+  std::string version = good;
+  version[4] = 2;
+  auto where = [](const std::string& bytes) {
+    try {
+      detail::decode_blpm(bytes, "t.blpm");
+    } catch (const InputError& e) {
+      return e.where();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(where(magic), "byte 0");
+  EXPECT_EQ(where(version), "byte 4");
+  std::string checksum = good;
+  checksum[40] = static_cast<char>(checksum[40] ^ 1);
+  EXPECT_EQ(where(checksum), "byte 24");
+}
+
+// Damage that a valid checksum does not catch (a buggy writer): caught by the structural checks.
+TEST(Blpm, BadIndicesAndHugeCountsAreRejectedBeforeUse) {
+  PmFile f = torus_file();
+  PmFile bad_index = f;
+  bad_index.parts[0].pm.base.triangles[5][1] = 1u << 30;
+  EXPECT_THROW(detail::decode_blpm(detail::encode_blpm(bad_index), "t"), InputError);
+  PmFile bad_collapse = f;
+  bad_collapse.parts[1].pm.collapses[0].removed = bad_collapse.parts[1].pm.collapses[0].kept;
+  EXPECT_THROW(detail::decode_blpm(detail::encode_blpm(bad_collapse), "t"), InputError);
+  PmFile bad_bound = f;
+  bad_bound.parts[0].pm.collapses.back().bound = -1;
+  EXPECT_THROW(detail::decode_blpm(detail::encode_blpm(bad_bound), "t"), InputError);
+
+  // A triangle count of 2^32 − 1 with a matching checksum: refused by size, nothing allocated.
+  std::string bytes = detail::encode_blpm(f);
+  const size_t name_len = 5, material_len = 5;
+  const size_t counts = 32 + 4 + name_len + 4 + material_len + 128 + 4;
+  for (int i = 0; i < 4; ++i) bytes[counts + static_cast<size_t>(i)] = static_cast<char>(0xff);
+  const uint64_t sum = detail::fnv1a64(std::string_view(bytes).substr(32));
+  for (int i = 0; i < 8; ++i) bytes[24 + static_cast<size_t>(i)] = static_cast<char>((sum >> (8 * i)) & 0xff);
+  try {
+    detail::decode_blpm(bytes, "t");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Blpm, Fnv1a64MatchesTheReferenceVectors) {
+  EXPECT_EQ(detail::fnv1a64(""), 0xcbf29ce484222325ull);
+  EXPECT_EQ(detail::fnv1a64("a"), 0xaf63dc4c8601ec8cull);
+  EXPECT_EQ(detail::fnv1a64("foobar"), 0x85944171f73967e8ull);
+}
+
+}  // namespace
+}  // namespace boundlod

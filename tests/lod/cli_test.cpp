@@ -1,0 +1,138 @@
+// `boundlod lod`, `pm` and `extract` end to end: the report's keys, measured ≤ bound on every
+// level, the plot, and extraction from a .blpm equal to simplify + extract_lod.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "boundlod/generate.h"
+#include "boundlod/io.h"
+#include "boundlod/pm_file.h"
+#include "boundlod/simplify.h"
+#include "support/models.h"
+
+namespace boundlod {
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string out;
+};
+
+CliRun run_cli(const std::filesystem::path& dir, const std::string& args) {
+  const auto out_file = dir / "stdout.txt";
+  const std::string cmd =
+      std::string("\"") + BOUNDLOD_CLI_PATH + "\" " + args + " > \"" + out_file.string() + "\" 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(out_file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+std::string read_bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A torus as PLY (binary float32, so the CLI reads back exactly what the test simplifies).
+std::filesystem::path write_torus(const std::filesystem::path& dir, int n) {
+  Scene s;
+  s.parts.push_back({"torus", "", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, make_wrinkled_torus(n)});
+  s.parts[0].mesh.uvs.clear(), s.parts[0].mesh.uv_triangles.clear();
+  write_scene(dir / "torus.ply", s);
+  return dir / "torus.ply";
+}
+
+TEST(LodCli, ReportHasEveryLevelWithMeasuredWithinTheBound) {
+  const auto dir = test::temp_dir();
+  const auto torus = write_torus(dir, 20);
+  const CliRun r = run_cli(dir, "lod \"" + torus.string() + "\" -o \"" + (dir / "t.glb").string() +
+                                    "\" --report \"" + (dir / "r.json").string() + "\" --measure --pixels 2");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("switch dist"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "t.glb"));
+  const nlohmann::json j = nlohmann::json::parse(read_bytes(dir / "r.json"));
+  ASSERT_EQ(j["parts"].size(), 1u);
+  EXPECT_EQ(j["parts"][0]["name"], "torus");
+  const auto& levels = j["parts"][0]["levels"];
+  ASSERT_GE(levels.size(), 3u);
+  EXPECT_EQ(j["view"]["pixels"], 2.0);
+  for (const auto& l : levels) {
+    for (const char* key : {"triangles", "bound", "bound_relative", "switch_distance", "screen_coverage", "measured"})
+      EXPECT_TRUE(l.contains(key)) << key;
+    // The referee's own floating-point noise (~1e-16 of the size) on a level that is exact.
+    EXPECT_LE(l["measured"].get<double>(), l["bound"].get<double>() + 1e-12) << l.dump();
+  }
+  EXPECT_EQ(levels[0]["switch_distance"], 0.0);
+  EXPECT_TRUE(levels[0]["screen_coverage"].is_null());
+  EXPECT_LE(j["total_triangles"].get<double>(), 2 * j["input_triangles"].get<double>());
+  const std::string svg = read_bytes(dir / "r.svg");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);  // the measured curve
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+}
+
+TEST(LodCli, ObjFormatWritesOneFilePerLevel) {
+  const auto dir = test::temp_dir();
+  const auto torus = write_torus(dir, 12);
+  const CliRun r = run_cli(dir, "lod \"" + torus.string() + "\" -o \"" + (dir / "t.obj").string() +
+                                    "\" --levels 3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["parts"][0]["levels"].size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    const auto f = dir / ("t_lod" + std::to_string(k) + ".obj");
+    ASSERT_TRUE(std::filesystem::exists(f));
+    EXPECT_EQ(read_scene(f).parts[0].mesh.triangles.size(), j["parts"][0]["levels"][k]["triangles"]);
+  }
+}
+
+TEST(LodCli, BadArgumentsAndInputsGiveTheirExitCodes) {
+  const auto dir = test::temp_dir();
+  const auto torus = write_torus(dir, 8);
+  EXPECT_EQ(run_cli(dir, "lod \"" + torus.string() + "\" -o x.glb --errors 0.1,abc").exit_code, 2);
+  EXPECT_EQ(run_cli(dir, "lod \"" + torus.string() + "\" -o x.glb --levels 2 --errors 0.1").exit_code, 2);
+  EXPECT_EQ(run_cli(dir, "lod \"" + (dir / "missing.obj").string() + "\" -o x.glb").exit_code, 1);
+  std::ofstream(dir / "bad.blpm") << "BLPM but not really";
+  EXPECT_EQ(run_cli(dir, "extract \"" + (dir / "bad.blpm").string() + "\" -o x.ply --triangles 10").exit_code, 1);
+  EXPECT_EQ(run_cli(dir, "extract \"" + (dir / "bad.blpm").string() + "\" -o x.ply").exit_code, 2);
+}
+
+// `pm` then `extract --triangles N` writes exactly the file that simplify + extract_lod would.
+TEST(LodCli, ExtractFromBlpmEqualsSimplifyAndExtractLod) {
+  const auto dir = test::temp_dir();
+  const auto torus = write_torus(dir, 16);
+  const auto blpm = dir / "t.blpm";
+  ASSERT_EQ(run_cli(dir, "pm \"" + torus.string() + "\" -o \"" + blpm.string() + "\" --quiet").exit_code, 0);
+
+  const Scene input = read_scene(torus);
+  const ProgressiveMesh pm = simplify(input.parts[0].mesh).pm;
+  const PmFile file = read_pm_file(blpm);
+  ASSERT_EQ(file.parts.size(), 1u);
+  EXPECT_EQ(file.parts[0].pm.triangles_after, pm.triangles_after);
+  for (uint32_t n : {400u, 100u, 20u}) {
+    const auto out = dir / ("cli_" + std::to_string(n) + ".ply");
+    const CliRun r = run_cli(dir, "extract \"" + blpm.string() + "\" -o \"" + out.string() +
+                                      "\" --triangles " + std::to_string(n));
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    Scene direct;
+    direct.parts.push_back({"torus", "", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, extract_lod(pm, n)});
+    const auto expected = dir / ("lib_" + std::to_string(n) + ".ply");
+    write_scene(expected, direct);
+    EXPECT_EQ(read_bytes(out), read_bytes(expected)) << n << " triangles";
+  }
+  const CliRun e = run_cli(dir, "extract \"" + blpm.string() + "\" -o \"" + (dir / "e.obj").string() +
+                                    "\" --error 1% --json");
+  ASSERT_EQ(e.exit_code, 0) << e.out;
+  const nlohmann::json j = nlohmann::json::parse(e.out);
+  EXPECT_LE(j["bound"].get<double>(), 0.01 * 4.1);  // the torus's diagonal is < 4.1
+}
+
+}  // namespace
+}  // namespace boundlod
