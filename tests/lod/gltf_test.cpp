@@ -37,6 +37,23 @@ LodScene two_part_scene() {
   return s;
 }
 
+// A 1 × 1 RGBA PNG (valid chunks and CRCs) for the texture-embedding tests.
+constexpr unsigned char kPng[] = {
+    0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00,
+    0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x06, 0x00, 0x00, 0x00, 0x1f, 0x15, 0xc4, 0x89, 0x00, 0x00, 0x00,
+    0x0d, 0x49, 0x44, 0x41, 0x54, 0x78, 0xda, 0x63, 0x64, 0x60, 0xf8, 0x5f, 0x0f, 0x00, 0x02, 0x87, 0x01, 0x80,
+    0xeb, 0x47, 0xba, 0x92, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+
+// The torus with a textured material: level 0 has UVs and the texture, lower levels neither.
+LodScene textured_torus_scene(const std::filesystem::path& dir) {
+  std::ofstream(dir / "checker.png", std::ios::binary).write(reinterpret_cast<const char*>(kPng), sizeof kPng);
+  LodScene s = torus_scene();
+  s.parts[0].material = "skin";
+  s.materials.push_back({"skin", {1, 1, 1, 1}, "checker.png"});
+  s.texture_dir = dir;
+  return s;
+}
+
 tinygltf::Model load(const std::filesystem::path& p) {
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
@@ -162,6 +179,20 @@ TEST(LodGlb, VerticesAreSharedExceptOnUvSeams) {
             torus_scene().parts[0].chain.levels[1].mesh.positions.size());
 }
 
+TEST(LodGlb, TextureIsEmbeddedOnlyForLevelsWithUvs) {
+  const auto dir = test::temp_dir();
+  write_lod_glb(dir / "t.glb", textured_torus_scene(dir));
+  const tinygltf::Model m = load(dir / "t.glb");
+  ASSERT_EQ(m.images.size(), 1u);
+  EXPECT_EQ(m.images[0].mimeType, "image/png");
+  EXPECT_GE(m.images[0].bufferView, 0);
+  EXPECT_TRUE(m.images[0].uri.empty());
+  const auto& level0 = m.materials[static_cast<size_t>(m.meshes[0].primitives[0].material)];
+  const auto& level1 = m.materials[static_cast<size_t>(m.meshes[1].primitives[0].material)];
+  EXPECT_EQ(level0.pbrMetallicRoughness.baseColorTexture.index, 0);
+  EXPECT_EQ(level1.pbrMetallicRoughness.baseColorTexture.index, -1);  // no UVs below level 0
+}
+
 TEST(LodGlb, PerLevelFilesForObjAndPly) {
   const auto dir = test::temp_dir();
   const LodScene scene = two_part_scene();
@@ -224,7 +255,8 @@ TEST(LodGlbValidator, TorusChainAndTwoPartSceneHaveNoErrorsOrWarnings) {
   const auto dir = test::temp_dir();
   write_lod_glb(dir / "torus.glb", torus_scene());
   write_lod_glb(dir / "two_parts.glb", two_part_scene());
-  expect_valid({dir / "torus.glb", dir / "two_parts.glb"}, dir);
+  write_lod_glb(dir / "textured.glb", textured_torus_scene(dir));
+  expect_valid({dir / "torus.glb", dir / "two_parts.glb", dir / "textured.glb"}, dir);
 }
 
 TEST(LodGlbValidator, BunnyChainHasNoErrorsOrWarnings) {
