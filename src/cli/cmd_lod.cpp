@@ -162,9 +162,12 @@ void run(const LodArgs& args) {
 
   // Parts are independent: simplify them in parallel (the simplifier is re-entrant).
   Progress bar("lod: simplify", scene.parts.size(), verbosity);
+  std::vector<std::string> notes(scene.parts.size());  // --verbose, printed once the bar is gone
   tbb::parallel_for(size_t{0}, scene.parts.size(), [&](size_t i) {
     const Part& part = scene.parts[i];
     const auto n = static_cast<uint32_t>(part.mesh.triangles.size());
+    bar.advance(0, part.name + " (" + std::to_string(n) + " triangles)");
+    const auto started = std::chrono::steady_clock::now();
     LodOptions lo;
     lo.levels = args.levels;
     lo.min_triangles = args.min_triangles;
@@ -183,7 +186,11 @@ void run(const LodArgs& args) {
     }
     ProgressiveMesh pm;
     if (n > 0) {
-      pm = simplify(part.mesh, so).pm;
+      SimplifyResult r = simplify(part.mesh, so);
+      notes[i] = fmt::format("{}: {} -> {} triangles, bound {:.6g}, {} ({} collapses, {} evaluations) in {:.2f} s",
+                             part.name, n, r.triangles, r.bound, stop_reason_name(r.stop), r.collapses, r.evaluations,
+                             std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+      pm = std::move(r.pm);
     } else {
       pm.base = part.mesh;
       pm.triangles_after = {0};
@@ -196,8 +203,13 @@ void run(const LodArgs& args) {
     bar.advance(1, part.name);
   });
   bar.finish();
+  if (verbosity == Verbosity::Verbose)
+    for (const std::string& note : notes)
+      if (!note.empty()) fmt::print(stderr, "{}\n", note);
 
   std::vector<std::filesystem::path> written;
+  Progress wbar("lod: write", 1, verbosity);
+  wbar.advance(0, args.output);
   if (format == "glb") {
     write_lod_glb(args.output, out);
     written.push_back(args.output);
@@ -206,6 +218,8 @@ void run(const LodArgs& args) {
     base.replace_extension("." + format);
     written = write_lod_levels(base, out);
   }
+  wbar.advance(1);
+  wbar.finish();
 
   std::vector<std::vector<double>> measured;
   if (args.measure) {
@@ -216,8 +230,9 @@ void run(const LodArgs& args) {
     for (size_t p = 0; p < out.parts.size(); ++p) {
       const Mesh& input = scene.parts[p].mesh;
       for (const LodLevel& l : out.parts[p].chain.levels) {
+        mbar.advance(0, out.parts[p].name + " level " + std::to_string(l.index));
         measured[p].push_back(measure_hausdorff(as_written(l.mesh), input).hausdorff);
-        mbar.advance(1, out.parts[p].name + " level " + std::to_string(l.index));
+        mbar.advance(1);
       }
     }
   }

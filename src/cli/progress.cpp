@@ -33,25 +33,37 @@ bool Progress::terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 Progress::Progress(std::string label, std::size_t total, Verbosity verbosity)
     : label_(std::move(label)), total_(total), enabled_(verbosity != Verbosity::Quiet && terminal()),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+      start_(std::chrono::steady_clock::now()), last_draw_(start_) {
+  if (!enabled_) return;
+  ticker_ = std::thread([this] {
+    std::unique_lock lock(mutex_);
+    wake_.wait_for(lock, kDelay, [this] { return stop_; });
+    while (!stop_) {
+      draw();
+      wake_.wait_for(lock, std::chrono::milliseconds(500), [this] { return stop_; });
+    }
+  });
+}
 
 Progress::~Progress() { finish(); }
 
 void Progress::advance(std::size_t done, std::string_view detail) {
   std::lock_guard lock(mutex_);
   done_ = std::min(total_, done_ + done);
+  if (!detail.empty()) detail_ = detail;
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
   if (now - start_ < kDelay || (drawn_ && now - last_draw_ < kRedraw && done_ < total_)) return;
-  last_draw_ = now;
-  draw(detail);
+  draw();
 }
 
-void Progress::draw(std::string_view detail) {
+void Progress::draw() {
+  last_draw_ = std::chrono::steady_clock::now();
+  const std::string_view detail = detail_;
   const double fraction = total_ ? static_cast<double>(done_) / static_cast<double>(total_) : 1.0;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::string eta = fraction > 0 && fraction < 1 ? "ETA " + format_seconds(elapsed / fraction * (1 - fraction))
-                                                 : format_seconds(elapsed);
+                                                 : format_seconds(elapsed) + " elapsed";
   constexpr int kBar = 24;
   const int filled = static_cast<int>(fraction * kBar);
   std::string line = label_ + " [" + std::string(static_cast<size_t>(filled), '#') +
@@ -68,6 +80,12 @@ void Progress::draw(std::string_view detail) {
 }
 
 void Progress::finish() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  if (ticker_.joinable()) ticker_.join();
   std::lock_guard lock(mutex_);
   if (!drawn_) return;
   std::fprintf(stderr, "\r%s\r", std::string(static_cast<size_t>(terminal_width() - 1), ' ').c_str());

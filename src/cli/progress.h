@@ -9,10 +9,12 @@
 #pragma once
 
 #include <chrono>
+#include <condition_variable>
 #include <cstddef>
 #include <mutex>
 #include <string>
 #include <string_view>
+#include <thread>
 
 namespace boundlod::cli {
 
@@ -34,13 +36,15 @@ class Progress {
   static bool terminal();
 
  private:
-  void draw(std::string_view detail);
+  void draw();  // with mutex_ held
 
-  std::string label_;
+  std::string label_, detail_;
   std::size_t total_, done_ = 0;
-  bool enabled_, drawn_ = false;
+  bool enabled_, drawn_ = false, stop_ = false;
   std::chrono::steady_clock::time_point start_, last_draw_;
   std::mutex mutex_;
+  std::condition_variable wake_;
+  std::thread ticker_;
 };
 
 }  // namespace boundlod::cli

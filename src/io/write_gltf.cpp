@@ -254,7 +254,8 @@ WriteReport write_lod_glb(const std::filesystem::path& file, const LodScene& sce
   root.name = "boundlod";
   for (const LodPart& part : scene.parts) {
     const LodChain& chain = part.chain;
-    if (chain.levels.empty()) continue;
+    // glTF accessors need at least one element: a part without triangles is left out.
+    if (chain.levels.empty() || chain.levels[0].triangles == 0) continue;
     std::vector<int> nodes;
     for (const LodLevel& level : chain.levels) {
       const Vertices v = build_vertices(level.mesh, report.max_rounding);
