@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string_view>
 
 #include "boundlod/error.h"
 #include "io/readers.h"
@@ -129,10 +130,14 @@ GltfDecoder::Layout GltfDecoder::layout(const tinygltf::Accessor& a, const std::
   const std::vector<unsigned char>& buf = model_.buffers[static_cast<size_t>(v.buffer)].data;
   const uint64_t elem = l.components * l.component_size;
   l.stride = v.byteStride ? v.byteStride : elem;
-  const uint64_t span = a.count == 0 ? 0 : l.stride * (a.count - 1) + elem;
-  if (a.byteOffset + span > v.byteLength || v.byteOffset + v.byteLength > buf.size())
-    fail(what, "accessor out of bounds (needs " + std::to_string(v.byteOffset + a.byteOffset + span) +
-                   " bytes, buffer has " + std::to_string(buf.size()) + ")");
+  // Every sum and product below is of sizes read from the JSON, so each is bounded before it is
+  // formed: a count of 2^62 made stride · (count − 1) + elem wrap to 0 and pass the check.
+  if (v.byteOffset > buf.size() || v.byteLength > buf.size() - v.byteOffset || a.byteOffset > v.byteLength ||
+      (a.count > 0 && (a.count - 1 > (v.byteLength - a.byteOffset) / l.stride ||
+                       l.stride * (a.count - 1) + elem > v.byteLength - a.byteOffset)))
+    fail(what, "accessor out of bounds (" + std::to_string(a.count) + " elements of stride " +
+                   std::to_string(l.stride) + " at byte " + std::to_string(a.byteOffset) + " of a " +
+                   std::to_string(v.byteLength) + "-byte view, buffer has " + std::to_string(buf.size()) + ")");
   l.data = buf.data() + v.byteOffset + a.byteOffset;
   return l;
 }
@@ -366,6 +371,41 @@ class SceneBuilder {
   std::vector<char> on_path_;
 };
 
+// tinygltf turns the parsed JSON into its own values recursively ("extras" may hold any JSON), so
+// a small file of nested brackets overflows the stack. Real files nest a dozen levels or so.
+constexpr int kMaxJsonDepth = 512;
+
+void check_json_depth(const SourceFile& file, std::string_view json, size_t offset) {
+  int depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < json.size(); ++i) {
+    const char c = json[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        throw InputError(file.name, "byte " + std::to_string(offset + i),
+                         "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+// The JSON of a .gltf is the file; in a .glb it is the first chunk (magic, version, length, then
+// chunk length and type, glTF §4.4). A malformed container is left to tinygltf to refuse.
+void check_json_nesting(const SourceFile& file, bool binary) {
+  const std::string_view bytes = file.bytes;
+  if (!binary) return check_json_depth(file, bytes, 0);
+  if (bytes.size() < 20) return;
+  uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  check_json_depth(file, bytes.substr(20, length), 20);
+}
+
 // Textures are never decoded: only their paths are kept.
 bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
   return true;
@@ -376,6 +416,7 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
 Scene read_gltf(const SourceFile& file, bool binary, bool apply_transforms) {
   // tinygltf takes the size as unsigned int.
   if (file.bytes.size() > 0xffffffffull) throw InputError(file.name, "", "file larger than 4 GiB");
+  check_json_nesting(file, binary);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
   tinygltf::Model model;

@@ -72,6 +72,10 @@ void check_index(const std::string& file, size_t line, std::string_view field, I
 void check_face_line(const std::string& file, TextCursor& in, IndexCheck (&checks)[3]) {
   static const char* kKinds[3] = {"vertex", "texture coordinate", "normal"};
   for (std::string_view corner = in.token_on_line(); !corner.empty(); corner = in.token_on_line()) {
+    // "1/" (a slash and nothing after it): tinyobjloader reads past the token's end and takes the
+    // next corner's number as the texture coordinate, so the two parsers would disagree.
+    if (corner.back() == '/' && corner.find("//") == std::string_view::npos)
+      throw InputError(file, line_at(in.line()), "malformed face corner '" + std::string(corner) + "'");
     for (int k = 0; k < 3; ++k) {
       const size_t slash = corner.find('/');
       check_index(file, in.line(), corner.substr(0, slash), checks[k], kKinds[k]);
@@ -268,6 +272,14 @@ Scene read_obj(const SourceFile& file, std::vector<std::string>& warnings) {
   if (attrib.vertices.size() != 3 * scan.positions.size() || attrib.texcoords.size() != 2 * scan.uvs.size() ||
       attrib.normals.size() != 3 * scan.normals.size())
     throw InputError(file.name, "", "unsupported OBJ syntax (vertex counts disagree between parsers)");
+  // Every index tinyobjloader returns is used to index the pre-scan's arrays: check them all, so
+  // that any other disagreement between the parsers is an error and never an out-of-bounds read.
+  for (const tinyobj::shape_t& shape : shapes)
+    for (const tinyobj::index_t& c : shape.mesh.indices)
+      if (c.vertex_index < 0 || static_cast<size_t>(c.vertex_index) >= scan.positions.size() ||
+          c.texcoord_index < -1 || (c.texcoord_index >= 0 && static_cast<size_t>(c.texcoord_index) >= scan.uvs.size()) ||
+          c.normal_index < -1 || (c.normal_index >= 0 && static_cast<size_t>(c.normal_index) >= scan.normals.size()))
+        throw InputError(file.name, "", "unsupported OBJ syntax (face indices disagree between parsers)");
 
   Scene scene;
   for (const tinyobj::material_t& m : materials)

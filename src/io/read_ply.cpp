@@ -6,8 +6,10 @@
 // under a second.
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
+#include <string>
 
 #include "boundlod/error.h"
 #include "io/ply_header.h"
@@ -172,10 +174,20 @@ struct VertexData {
   bool normals = false, uvs = false, colors = false;
 };
 
+// A value read as a double, for a message: converting an out-of-range double to an integer type
+// is undefined behaviour, and ascii files can hold any number where an integer is due.
+std::string number_text(double d) {
+  if (d == std::floor(d) && std::fabs(d) < 9e18) return number_text(d);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", d);
+  return buf;
+}
+
 template <class Src>
 uint64_t read_list_count(Src& src, const PlyProperty& p) {
   const double n = src.read(p.count_type);
-  if (!(n >= 0) || n != std::floor(n)) src.fail("bad list length " + std::to_string(n));
+  // The largest count type is uint32; an ascii file can still write any number here.
+  if (!(n >= 0 && n <= 4294967295.0) || n != std::floor(n)) src.fail("bad list length " + number_text(n));
   return static_cast<uint64_t>(n);
 }
 
@@ -273,7 +285,7 @@ void read_index_list(Src& src, const PlyProperty& p, uint64_t vertex_count, bool
       continue;
     }
     if (!(d >= 0 && d < static_cast<double>(vertex_count)) || d != std::floor(d))
-      src.fail("vertex index " + std::to_string(static_cast<long long>(d)) + " out of range (" +
+      src.fail("vertex index " + number_text(d) + " out of range (" +
                std::to_string(vertex_count) + " vertices)");
     out.push_back(static_cast<int64_t>(d));
   }

@@ -2,4 +2,5 @@ target_sources(boundlod_tests PRIVATE
   adversarial_test.cpp
   limits_test.cpp
   determinism_test.cpp
+  fuzz_regression_test.cpp
 )

@@ -265,5 +265,21 @@ TEST(Adversarial, TenThousandTinyComponents) {
   std::printf("10,000 components: %.2f s\n", seconds);
 }
 
+// FINDING, see docs/hardening.md ("Repeated-index triangles"). make_manifold drops triangles with
+// a repeated vertex index by design (mesh/split.h, step 1: they have no area), but the referee
+// (measure.h) samples every vertex a triangle references and every edge midpoint, so it counts
+// the segment of (a, a, b) as surface. When b is used by no other triangle, the point b is
+// covered by no level, while bound_after(pm, 0) is 0: measured > bound. Either the simplifier's
+// bound must cover the dropped segments or the referee must ignore them; the owner decides.
+TEST(Adversarial, DISABLED_RepeatedIndexTriangleIsNotCovered) {
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {5, 5, 5}};
+  m.triangles = {{0, 1, 2}, {0, 0, 3}};
+  const SimplifyResult r = simplify(m, {.heavy_checks = true});
+  const HausdorffResult h = measure_hausdorff(extract_steps(r.pm, 0), m);
+  std::printf("repeated-index triangle: bound %.6g measured %.6g\n", bound_after(r.pm, 0), h.hausdorff);
+  EXPECT_LE(h.hausdorff, bound_after(r.pm, 0));
+}
+
 }  // namespace
 }  // namespace boundlod
