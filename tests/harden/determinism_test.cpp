@@ -57,8 +57,8 @@ uint64_t simplify_and_hash(const Mesh& m, uint32_t target) {
 }
 
 // Recorded with the simplifier of commit fb24724 (lazy queue re-evaluating uncollapsible edges).
-constexpr uint64_t kTorusHash = 0;
-constexpr uint64_t kBunnyHash = 0;
+constexpr uint64_t kTorusHash = 0xb0f3061fa327e11bull;
+constexpr uint64_t kBunnyHash = 0x0cd09008b5bbf28full;
 
 TEST(Determinism, WrinkledTorusProgressiveMeshHash) {
   const Mesh m = make_wrinkled_torus(40);

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <cstdio>
 #include <vector>
 
@@ -50,9 +53,17 @@ inline std::vector<LevelOutcome> check_guarantee(const char* name, const Mesh& m
     }) << name;
     const double bound = bound_after(pm, k);
     const HausdorffResult h = measure_hausdorff(lod, mesh, {.sampling = {.samples = samples}});
+    // The referee's own rounding: a sample (1 − s)·a + … on a triangle is ~1e-16 relative to the
+    // coordinates away from that same triangle, so a level with bound exactly 0 (no collapse yet)
+    // measures ~1e-16·|p|. 64 ulps of the largest coordinate covers it and nothing more (the
+    // smallest nonzero bound in this suite, 5e-10 on the 1e-8 torus, is 1e13 times larger).
+    double magnitude = 0;
+    for (const Vec3& p : mesh.positions) magnitude = std::max({magnitude, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+    const double slack = 64 * std::numeric_limits<double>::epsilon() * magnitude;
     std::printf("%-26s %7zu -> %7zu tris  bound %-12.6g measured %-12.6g (%s)\n", name, mesh.triangles.size(),
-                lod.triangles.size(), bound, h.hausdorff, h.hausdorff <= bound ? "ok" : "VIOLATED");
-    EXPECT_LE(h.hausdorff, bound) << name << " at k=" << k << " of " << pm.collapses.size();
+                lod.triangles.size(), bound, h.hausdorff,
+                h.hausdorff <= bound ? "ok" : h.hausdorff <= bound + slack ? "ok: referee rounding" : "VIOLATED");
+    EXPECT_LE(h.hausdorff, bound + slack) << name << " at k=" << k << " of " << pm.collapses.size();
     out.push_back({static_cast<uint32_t>(lod.triangles.size()), bound, h.hausdorff});
   }
   return out;
