@@ -177,7 +177,7 @@ struct VertexData {
 // A value read as a double, for a message: converting an out-of-range double to an integer type
 // is undefined behaviour, and ascii files can hold any number where an integer is due.
 std::string number_text(double d) {
-  if (d == std::floor(d) && std::fabs(d) < 9e18) return number_text(d);
+  if (d == std::floor(d) && std::fabs(d) < 9e18) return std::to_string(static_cast<long long>(d));
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", d);
   return buf;

@@ -48,6 +48,8 @@ TEST(FuzzRegression, PlyAsciiListLengthOutOfRangeIsRefused) {
   EXPECT_NE(e.find("bad list length"), std::string::npos) << e;
   e = read_error("index_huge.ply", header + "3 0 1 1e300\n");
   EXPECT_NE(e.find("vertex index 1.0000000000000001e+300 out of range (3 vertices)"), std::string::npos) << e;
+  e = read_error("index_integer.ply", header + "3 0 1 7\n");  // integral values print as integers
+  EXPECT_NE(e.find("vertex index 7 out of range (3 vertices)"), std::string::npos) << e;
   e = read_error("index_nan.ply", header + "3 0 1 nan\n");
   EXPECT_NE(e.find("vertex index nan out of range"), std::string::npos) << e;
 }
