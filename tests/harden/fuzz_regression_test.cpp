@@ -1,12 +1,15 @@
 // Minimal reproductions of what the fuzzers found (fuzz/, docs/hardening.md "Findings").
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "boundlod/error.h"
 #include "boundlod/io.h"
+#include "boundlod/measure.h"
+#include "boundlod/simplify.h"
 #include "support/models.h"
 
 namespace boundlod {
@@ -52,6 +55,34 @@ TEST(FuzzRegression, PlyAsciiListLengthOutOfRangeIsRefused) {
   EXPECT_NE(e.find("vertex index 7 out of range (3 vertices)"), std::string::npos) << e;
   e = read_error("index_nan.ply", header + "3 0 1 nan\n");
   EXPECT_NE(e.find("vertex index nan out of range"), std::string::npos) << e;
+}
+
+// fuzz_simplify, "GUARANTEE VIOLATED at k=0 of 1: bound 0 measured 1.1560658050584483e-12". At
+// k = 0 the level is the input itself (same positions, same triangles up to orientation), so the
+// true distance is exactly 0: the 1.16e-12 is the referee's own closest-point rounding on this
+// input (coordinates ≤ 15, so ~400 ulps). Kept disabled: it fails only the fuzzer's absolute
+// 1e-12 slack and is a precision limit of measure/closest_point.cpp, for its owner to judge.
+TEST(FuzzRegression, DISABLED_RefereeRoundingAtLevelZeroExceedsOneE12) {
+  Mesh m;
+  m.positions = {{0, 0, 0}, {15, 0, 0}, {0, 15, 0}, {15, 15, 15}, {15, 8, 15}, {0, 2, 1}, {1, 2, 3}, {4, 5, 6}};
+  m.triangles = {{5, 7, 6}, {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  const SimplifyResult r = simplify(m, {.paper_height = true, .heavy_checks = true});
+  const Mesh lod = extract_steps(r.pm, 0);
+  ASSERT_EQ(lod.triangles.size(), m.triangles.size());
+  for (const Tri& t : lod.triangles) {  // every level-0 triangle is an input triangle
+    bool found = false;
+    for (const Tri& u : m.triangles) {
+      int same = 0;
+      for (uint32_t a : t)
+        for (uint32_t b : u) same += lod.positions[a] == m.positions[b];
+      found |= same == 3;
+    }
+    EXPECT_TRUE(found);
+  }
+  const HausdorffResult h = measure_hausdorff(lod, m, {.sampling = {.samples = 3000}});
+  std::printf("level 0: bound %.17g measured %.17g (a_worst %.17g %.17g %.17g)\n", bound_after(r.pm, 0), h.hausdorff,
+              h.a_worst.x, h.a_worst.y, h.a_worst.z);
+  EXPECT_LE(h.hausdorff, 1e-12);
 }
 
 }  // namespace
