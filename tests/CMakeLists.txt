@@ -19,5 +19,6 @@ add_subdirectory(mapping)
 add_subdirectory(simplify)
 add_subdirectory(measure)
 add_subdirectory(lod)
+add_subdirectory(harden)
 
 gtest_discover_tests(boundlod_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

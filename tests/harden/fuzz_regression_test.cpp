@@ -1,0 +1,89 @@
+// Minimal reproductions of what the fuzzers found (fuzz/, docs/hardening.md "Findings").
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "boundlod/error.h"
+#include "boundlod/io.h"
+#include "boundlod/measure.h"
+#include "boundlod/simplify.h"
+#include "support/models.h"
+
+namespace boundlod {
+namespace {
+
+std::string read_error(const std::string& name, const std::string& bytes) {
+  const auto path = test::temp_dir() / name;
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    read_scene(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << name << " did not throw InputError";
+  return {};
+}
+
+// fuzz_obj, heap-buffer-overflow in read_obj.cpp compact(): tinyobjloader reads the corner "1/"
+// as vertex 1 with the *next* corner's number as its texture coordinate, an index the pre-scan
+// never saw (there is no vt at all), and the attribute compaction wrote past its array.
+TEST(FuzzRegression, ObjCornerWithTrailingSlashIsRefused) {
+  const std::string e = read_error("trailing_slash.obj", "v 1 0 0\nv 0 1 4\nv 1 1 0\nf 1/ 3 3\n");
+  EXPECT_NE(e.find("line 4"), std::string::npos) << e;
+  EXPECT_NE(e.find("malformed face corner '1/'"), std::string::npos) << e;
+  // With texture coordinates present the same misreading is silent: refused as well.
+  read_error("trailing_slash_vt.obj", "v 1 0 0\nv 0 1 4\nv 1 1 0\nvt 0 0\nvt 1 1\nf 1/ 2 3\n");
+}
+
+// fuzz_ply, UBSan "3.22222e+113 is outside the range of representable values of type 'unsigned
+// long'" in read_ply.cpp read_list_count: an ascii list length is parsed as a double and was cast
+// to uint64 unchecked. The same cast was in the message for an out-of-range vertex index.
+TEST(FuzzRegression, PlyAsciiListLengthOutOfRangeIsRefused) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  std::string e = read_error("list_length.ply", header + "3.2e113 0 1 2\n");
+  EXPECT_NE(e.find("bad list length 3.1999999999999998e+113"), std::string::npos) << e;
+  e = read_error("list_length_2pow64.ply", header + "18446744073709551616 0 1 2\n");
+  EXPECT_NE(e.find("bad list length"), std::string::npos) << e;
+  e = read_error("index_huge.ply", header + "3 0 1 1e300\n");
+  EXPECT_NE(e.find("vertex index 1.0000000000000001e+300 out of range (3 vertices)"), std::string::npos) << e;
+  e = read_error("index_integer.ply", header + "3 0 1 7\n");  // integral values print as integers
+  EXPECT_NE(e.find("vertex index 7 out of range (3 vertices)"), std::string::npos) << e;
+  e = read_error("index_nan.ply", header + "3 0 1 nan\n");
+  EXPECT_NE(e.find("vertex index nan out of range"), std::string::npos) << e;
+}
+
+// fuzz_simplify, "GUARANTEE VIOLATED at k=0 of 1: bound 0 measured 1.1560658050584483e-12". At
+// k = 0 the level is the input itself (same positions, same triangles up to orientation), so the
+// true distance is exactly 0: the 1.16e-12 is the referee's own closest-point rounding on this
+// input (coordinates ≤ 15, so ~400 ulps). Kept disabled: it fails only the fuzzer's absolute
+// 1e-12 slack and is a precision limit of measure/closest_point.cpp, for its owner to judge.
+TEST(FuzzRegression, DISABLED_RefereeRoundingAtLevelZeroExceedsOneE12) {
+  Mesh m;
+  m.positions = {{0, 0, 0}, {15, 0, 0}, {0, 15, 0}, {15, 15, 15}, {15, 8, 15}, {0, 2, 1}, {1, 2, 3}, {4, 5, 6}};
+  m.triangles = {{5, 7, 6}, {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  const SimplifyResult r = simplify(m, {.paper_height = true, .heavy_checks = true});
+  const Mesh lod = extract_steps(r.pm, 0);
+  ASSERT_EQ(lod.triangles.size(), m.triangles.size());
+  for (const Tri& t : lod.triangles) {  // every level-0 triangle is an input triangle
+    bool found = false;
+    for (const Tri& u : m.triangles) {
+      int same = 0;
+      for (uint32_t a : t)
+        for (uint32_t b : u) same += lod.positions[a] == m.positions[b];
+      found |= same == 3;
+    }
+    EXPECT_TRUE(found);
+  }
+  const HausdorffResult h = measure_hausdorff(lod, m, {.sampling = {.samples = 3000}});
+  std::printf("level 0: bound %.17g measured %.17g (a_worst %.17g %.17g %.17g)\n", bound_after(r.pm, 0), h.hausdorff,
+              h.a_worst.x, h.a_worst.y, h.a_worst.z);
+  EXPECT_LE(h.hausdorff, 1e-12);
+}
+
+}  // namespace
+}  // namespace boundlod
