@@ -56,9 +56,9 @@ uint64_t simplify_and_hash(const Mesh& m, uint32_t target) {
   return hash_progressive_mesh(r.pm);
 }
 
-// Recorded with the simplifier of commit fb24724 (lazy queue re-evaluating uncollapsible edges).
-constexpr uint64_t kTorusHash = 0xb0f3061fa327e11bull;
-constexpr uint64_t kBunnyHash = 0x0cd09008b5bbf28full;
+// Recorded after the golden-section and projection-margin changes (history in docs/hardening.md).
+constexpr uint64_t kTorusHash = 0xf832161d23dffc4eull;
+constexpr uint64_t kBunnyHash = 0xd5b6ea93066de8d5ull;
 
 TEST(Determinism, WrinkledTorusProgressiveMeshHash) {
   const Mesh m = make_wrinkled_torus(40);
