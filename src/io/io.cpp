@@ -32,6 +32,10 @@ std::string lower_extension(const std::filesystem::path& file) {
 
 namespace detail {
 
+// The largest input file accepted: 4 GiB, far above any mesh this tool is meant for (a
+// 2M-triangle binary PLY is about 30 MB) and below this machine's memory.
+constexpr size_t kMaxInputBytes = size_t{4} << 30;
+
 SourceFile load_source(const std::filesystem::path& path) {
   SourceFile file{path, path.string(), path.stem().string(), {}};
   std::error_code ec;
@@ -42,7 +46,16 @@ SourceFile load_source(const std::filesystem::path& path) {
   in.seekg(0, std::ios::end);
   const auto size = static_cast<size_t>(in.tellg());
   in.seekg(0, std::ios::beg);
-  file.bytes.resize(size);
+  // Every reader parses from memory; refuse what cannot be a mesh we can hold rather than
+  // allocate it (a sparse 10 GB file would otherwise be read in full).
+  if (size > kMaxInputBytes)
+    throw InputError(file.name, "", "file is " + std::to_string(size) + " bytes; the limit is " +
+                                        std::to_string(kMaxInputBytes >> 30) + " GiB");
+  try {
+    file.bytes.resize(size);
+  } catch (const std::bad_alloc&) {
+    throw InputError(file.name, "", "not enough memory to read " + std::to_string(size) + " bytes");
+  }
   if (size > 0 && !in.read(file.bytes.data(), static_cast<std::streamsize>(size)))
     throw InputError(file.name, "", "read failed");
   if (size == 0) throw InputError(file.name, "byte 0", "empty file");

@@ -123,7 +123,15 @@ GltfDecoder::Layout GltfDecoder::layout(const tinygltf::Accessor& a, const std::
   l.component_size = component_size(a.componentType);
   l.count = a.count;
   if (l.components == 0 || l.component_size == 0) fail(what, "unsupported accessor type");
-  if (a.bufferView < 0) return l;  // all zeros (then sparse values), glTF §5.1.1
+  if (a.bufferView < 0) {
+    // All zeros (then sparse values), glTF §5.1.1: its count costs no bytes in the file, so it is
+    // capped on its own before anything is allocated for it.
+    constexpr size_t kMaxZeroAccessorCount = size_t{1} << 20;
+    if (l.count > kMaxZeroAccessorCount)
+      fail(what, "accessor without a bufferView claims " + std::to_string(l.count) + " elements (the limit is " +
+                     std::to_string(kMaxZeroAccessorCount) + ")");
+    return l;
+  }
   if (static_cast<size_t>(a.bufferView) >= model_.bufferViews.size()) fail(what, "bufferView index out of range");
   const tinygltf::BufferView& v = model_.bufferViews[static_cast<size_t>(a.bufferView)];
   if (v.buffer < 0 || static_cast<size_t>(v.buffer) >= model_.buffers.size()) fail(what, "buffer index out of range");

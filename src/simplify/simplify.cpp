@@ -218,7 +218,15 @@ SimplifyResult simplify(const Mesh& input, const SimplifyOptions& options) {
   mesh.normals.clear(), mesh.normal_triangles.clear(), mesh.colors.clear(), mesh.color_triangles.clear();
   // The paper's split into manifold surfaces (§8); see mesh/split.h. Going beyond it, the
   // junction vertices are locked so that the pieces stay joined there.
+  // A face with a repeated vertex is a segment (or a point), not surface: it is dropped. Its
+  // vertices are locked so that, when the segment lies along an edge of the surface (welding
+  // makes such faces from slivers), that edge stays and the bound still covers it. A segment
+  // that touches no proper triangle is not covered (docs/design.md).
+  std::vector<uint8_t> on_degenerate(mesh.positions.size(), 0);
+  for (const Tri& t : mesh.triangles)
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) on_degenerate[t[0]] = on_degenerate[t[1]] = on_degenerate[t[2]] = 1;
   SplitStats split = make_manifold(mesh);
+  for (size_t v = 0; v < on_degenerate.size(); ++v) split.junction[v] |= on_degenerate[v];
   Simplifier s(mesh, options, std::move(split.junction));
   SimplifyResult r = s.run(mesh);
   r.pm.vertex_origin = std::move(split.origin);

@@ -19,6 +19,15 @@
 
 namespace boundlod::test {
 
+// The referee's own rounding: a sample (1 − s)·a + … on a triangle is ~1e-16 relative to the
+// coordinates away from that same triangle, so a level with bound exactly 0 (no collapse yet)
+// measures ~1e-16·|p|. 64 ulps of the largest coordinate covers it and nothing more.
+inline double referee_slack(const Mesh& mesh) {
+  double magnitude = 0;
+  for (const Vec3& p : mesh.positions) magnitude = std::max({magnitude, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+  return 64 * std::numeric_limits<double>::epsilon() * magnitude;
+}
+
 struct LevelOutcome {
   uint32_t triangles = 0;
   double bound = 0, measured = 0;
@@ -53,13 +62,8 @@ inline std::vector<LevelOutcome> check_guarantee(const char* name, const Mesh& m
     }) << name;
     const double bound = bound_after(pm, k);
     const HausdorffResult h = measure_hausdorff(lod, mesh, {.sampling = {.samples = samples}});
-    // The referee's own rounding: a sample (1 − s)·a + … on a triangle is ~1e-16 relative to the
-    // coordinates away from that same triangle, so a level with bound exactly 0 (no collapse yet)
-    // measures ~1e-16·|p|. 64 ulps of the largest coordinate covers it and nothing more (the
-    // smallest nonzero bound in this suite, 5e-10 on the 1e-8 torus, is 1e13 times larger).
-    double magnitude = 0;
-    for (const Vec3& p : mesh.positions) magnitude = std::max({magnitude, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-    const double slack = 64 * std::numeric_limits<double>::epsilon() * magnitude;
+    // (The smallest nonzero bound in this suite, 5e-10 on the 1e-8 torus, is 1e13 times larger.)
+    const double slack = referee_slack(mesh);
     std::printf("%-26s %7zu -> %7zu tris  bound %-12.6g measured %-12.6g (%s)\n", name, mesh.triangles.size(),
                 lod.triangles.size(), bound, h.hausdorff,
                 h.hausdorff <= bound ? "ok" : h.hausdorff <= bound + slack ? "ok: referee rounding" : "VIOLATED");

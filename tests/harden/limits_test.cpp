@@ -167,7 +167,7 @@ TEST(Limits, StlBinaryClaimingHugeCount) {
 
 // A file of 10 GB that occupies no disk (ftruncate leaves a hole). It is not a mesh of any
 // format, so it must be refused — without reading 10 GB into memory first.
-TEST(Limits, DISABLED_SparseTenGigabyteFileIsRefusedWithoutReadingIt) {
+TEST(Limits, SparseTenGigabyteFileIsRefusedWithoutReadingIt) {
   const fs::path dir = test::temp_dir();
   for (const char* name : {"sparse.ply", "sparse.stl", "sparse.obj"}) {
     const fs::path p = dir / name;
@@ -210,7 +210,7 @@ TEST(Limits, GltfJsonNestedOneHundredThousandDeep) {
 // FINDING (docs/hardening.md, "Limits"): the cap of 2^24 elements lets a 300-byte file allocate
 // 2^24 × 32 bytes of values plus the triangles: measured +924 MB peak RSS and 29 s in release.
 // The cap is a policy for the owner (e.g. 2^24 / 16, or a bound relative to the file size).
-TEST(Limits, DISABLED_GltfAccessorCountWithoutBufferIsBounded) {
+TEST(Limits, GltfAccessorCountWithoutBufferIsBounded) {
   // An accessor without a bufferView is all zeros, so its count costs no bytes in the file; the
   // reader caps it, and what the cap lets through must stay within the memory policy.
   const fs::path dir = test::temp_dir();
