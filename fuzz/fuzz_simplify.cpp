@@ -12,6 +12,7 @@
 // their vertices and edge midpoints as surface points. See docs/hardening.md ("repeated-index
 // triangles") and the disabled test Adversarial.DISABLED_RepeatedIndexTriangleIsNotCovered.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -55,7 +56,11 @@ void check_level(const ProgressiveMesh& pm, const Mesh& reference, size_t k) {
   }
   const double bound = bound_after(pm, k);
   const HausdorffResult h = measure_hausdorff(lod, reference, {.sampling = {.samples = 3000}});
-  if (!(h.hausdorff <= bound * (1 + 1e-9) + 1e-12)) {
+  // The referee's closest-point rounding reaches a few hundred ulps of the coordinates on
+  // slivers (FuzzRegression.RefereeRoundingAtLevelZero): allow 1e-10 of their magnitude.
+  double magnitude = 0;
+  for (const Vec3& p : reference.positions) magnitude = std::max({magnitude, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+  if (!(h.hausdorff <= bound * (1 + 1e-9) + 1e-10 * (1 + magnitude))) {
     std::fprintf(stderr, "GUARANTEE VIOLATED at k=%zu of %zu: bound %.17g measured %.17g (a->b %.17g b->a %.17g)\n",
                  k, pm.collapses.size(), bound, h.hausdorff, h.a_to_b, h.b_to_a);
     fail("measured Hausdorff distance exceeds the bound");

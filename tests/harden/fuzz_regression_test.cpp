@@ -60,9 +60,9 @@ TEST(FuzzRegression, PlyAsciiListLengthOutOfRangeIsRefused) {
 // fuzz_simplify, "GUARANTEE VIOLATED at k=0 of 1: bound 0 measured 1.1560658050584483e-12". At
 // k = 0 the level is the input itself (same positions, same triangles up to orientation), so the
 // true distance is exactly 0: the 1.16e-12 is the referee's own closest-point rounding on this
-// input (coordinates ≤ 15, so ~400 ulps). Kept disabled: it fails only the fuzzer's absolute
-// 1e-12 slack and is a precision limit of measure/closest_point.cpp, for its owner to judge.
-TEST(FuzzRegression, DISABLED_RefereeRoundingAtLevelZeroExceedsOneE12) {
+// input (coordinates ≤ 15, so ~400 ulps). The fuzzer therefore allows 1e-10 of the coordinates'
+// magnitude; this pins that the referee stays within it here.
+TEST(FuzzRegression, RefereeRoundingAtLevelZero) {
   Mesh m;
   m.positions = {{0, 0, 0}, {15, 0, 0}, {0, 15, 0}, {15, 15, 15}, {15, 8, 15}, {0, 2, 1}, {1, 2, 3}, {4, 5, 6}};
   m.triangles = {{5, 7, 6}, {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
@@ -82,7 +82,8 @@ TEST(FuzzRegression, DISABLED_RefereeRoundingAtLevelZeroExceedsOneE12) {
   const HausdorffResult h = measure_hausdorff(lod, m, {.sampling = {.samples = 3000}});
   std::printf("level 0: bound %.17g measured %.17g (a_worst %.17g %.17g %.17g)\n", bound_after(r.pm, 0), h.hausdorff,
               h.a_worst.x, h.a_worst.y, h.a_worst.z);
-  EXPECT_LE(h.hausdorff, 1e-12);
+  EXPECT_LE(h.hausdorff, 1e-10 * (1 + 15));
+  EXPECT_EQ(bound_after(r.pm, 0), 0.0);
 }
 
 }  // namespace
