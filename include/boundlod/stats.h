@@ -57,6 +57,10 @@ struct MeshStats {
 
 MeshStats compute_stats(const Mesh& mesh);
 
+// Diagonal of the bounding box of all listed positions (0 for none): the scale that relative
+// bounds ("% of the bbox diagonal") refer to.
+double bbox_diagonal(const Mesh& mesh);
+
 struct SceneStats {
   std::vector<MeshStats> parts;  // one per Scene::parts entry, in part coordinates
   // All parts together (merge_parts: transformed, not welded to each other); has_* are true when

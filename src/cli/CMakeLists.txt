@@ -1,6 +1,7 @@
 target_sources(boundlod_cli PRIVATE
   main.cpp
   cmd_demo.cpp
+  error_option.cpp
   cmd_simplify.cpp
   cmd_info.cpp
   cmd_measure.cpp

@@ -9,7 +9,9 @@
 #include "boundlod/io.h"
 #include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
+#include "boundlod/stats.h"
 #include "cli/commands.h"
+#include "cli/error_option.h"
 
 namespace boundlod::cli {
 namespace {
@@ -19,14 +21,6 @@ struct ExtractArgs {
   uint32_t triangles = 0;
   bool has_triangles = false, json = false, quiet = false;
 };
-
-double diagonal_of(const Mesh& m) {
-  if (m.positions.empty()) return 0;
-  Vec3 lo = m.positions[0], hi = lo;
-  for (const Vec3& p : m.positions)
-    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
-  return length(hi - lo);
-}
 
 // Most collapses whose bound is ≤ e (bounds never decrease along the continuum).
 size_t steps_for_error(const ProgressiveMesh& pm, double e) {
@@ -52,19 +46,7 @@ void run(const ExtractArgs& args) {
                               : static_cast<uint32_t>((uint64_t{args.triangles} * n + total - 1) / total);
       steps = steps_for_triangles(pm, target);
     } else {
-      const bool percent = args.error.back() == '%';
-      const std::string number = percent ? args.error.substr(0, args.error.size() - 1) : args.error;
-      size_t used = 0;
-      double e = -1;
-      try {
-        e = std::stod(number, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != number.size() || !(e >= 0) || !std::isfinite(e))
-        throw UsageError("--error expects a non-negative number or a percentage like 0.5%, not '" + args.error + "'");
-      if (percent) e = e / 100 * diagonal_of(pm.base);
-      steps = steps_for_error(pm, e);
+      steps = steps_for_error(pm, error_in_units(parse_error_spec(args.error, "--error"), bbox_diagonal(pm.base)));
     }
     Part part;
     part.name = p.name;

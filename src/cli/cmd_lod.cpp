@@ -16,7 +16,9 @@
 #include "boundlod/lod.h"
 #include "boundlod/measure.h"
 #include "boundlod/simplify.h"
+#include "boundlod/stats.h"
 #include "cli/commands.h"
+#include "cli/error_option.h"
 #include "cli/progress.h"
 #include "io/blpm.h"
 
@@ -31,29 +33,12 @@ struct LodArgs {
 };
 
 // "0.01,0.5%,2": model units, or percentages of the part's bbox diagonal.
-struct ErrorSpec {
-  double value;
-  bool percent;
-};
-
 std::vector<ErrorSpec> parse_errors(const std::string& text) {
   std::vector<ErrorSpec> out;
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    const bool percent = !item.empty() && item.back() == '%';
-    const std::string number = percent ? item.substr(0, item.size() - 1) : item;
-    size_t used = 0;
-    double v = -1;
-    try {
-      v = std::stod(number, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != number.size() || !(v >= 0) || !std::isfinite(v))
-      throw UsageError("--errors expects non-negative numbers or percentages like 0.5%, separated by commas; not '" +
-                       item + "'");
-    out.push_back({v, percent});
+    out.push_back(parse_error_spec(item, "--errors (comma-separated)"));
   }
   if (out.empty()) throw UsageError("--errors is empty");
   return out;
@@ -67,14 +52,6 @@ uint32_t halving_target(uint32_t n, const LodArgs& args) {
     t = (t + 1) / 2;
   }
   return t;
-}
-
-double diagonal_of(const Mesh& m) {
-  if (m.positions.empty()) return 0;
-  Vec3 lo = m.positions[0], hi = lo;
-  for (const Vec3& p : m.positions)
-    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
-  return length(hi - lo);
 }
 
 // The level as the file holds it (float32 positions), so the measured distance is the file's.
@@ -176,7 +153,7 @@ void run(const LodArgs& args) {
     if (errors.empty()) {
       so.target_triangles = halving_target(n, args);
     } else {
-      const double diagonal = diagonal_of(part.mesh);
+      const double diagonal = bbox_diagonal(part.mesh);
       double largest = 0;
       for (const ErrorSpec& e : errors) {
         lo.errors.push_back(e.percent ? e.value / 100 * diagonal : e.value);

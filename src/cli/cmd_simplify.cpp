@@ -11,7 +11,9 @@
 #include "boundlod/io.h"
 #include "boundlod/measure.h"
 #include "boundlod/simplify.h"
+#include "boundlod/stats.h"
 #include "cli/commands.h"
+#include "cli/error_option.h"
 
 namespace boundlod::cli {
 namespace {
@@ -24,39 +26,15 @@ struct SimplifyArgs {
   int threads = 0;
 };
 
-// "--error 0.01" is in model units; "--error 0.5%" is a percentage of the bbox diagonal.
-double parse_error(const std::string& text, double diagonal) {
-  if (text.empty()) return std::numeric_limits<double>::infinity();
-  bool percent = text.back() == '%';
-  std::string number = percent ? text.substr(0, text.size() - 1) : text;
-  size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(number, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != number.size() || !(value >= 0) || !std::isfinite(value))
-    throw UsageError("--error expects a non-negative number or a percentage like 0.5%, not '" + text + "'");
-  return percent ? value / 100 * diagonal : value;
-}
-
-double diagonal_of(const Mesh& m) {
-  if (m.positions.empty()) return 0;
-  Vec3 lo = m.positions[0], hi = lo;
-  for (const Vec3& p : m.positions)
-    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
-  return length(hi - lo);
-}
-
 void run(const SimplifyArgs& args) {
   Scene scene = read_scene(args.input);
   if (args.weld_parts) scene = weld_touching_parts(scene);
   const Mesh all = merge_parts(scene);
   const auto input_triangles = static_cast<uint32_t>(all.triangles.size());
-  const double diagonal = diagonal_of(all);
+  const double diagonal = bbox_diagonal(all);
   SimplifyOptions options;
-  options.max_error = parse_error(args.error, diagonal);
+  options.max_error = args.error.empty() ? std::numeric_limits<double>::infinity()
+                                         : error_in_units(parse_error_spec(args.error, "--error"), diagonal);
   if (args.triangles) options.target_triangles = args.triangles;
   if (args.ratio > 0) options.target_triangles = static_cast<uint32_t>(std::floor(args.ratio * input_triangles));
   options.strategy = args.strategy == "complete" ? Strategy::Complete : Strategy::Lazy;

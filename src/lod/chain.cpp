@@ -6,6 +6,7 @@
 
 #include "boundlod/error.h"
 #include "boundlod/lod.h"
+#include "boundlod/stats.h"
 
 namespace boundlod {
 namespace {
@@ -18,14 +19,6 @@ double float_rounding(const Mesh& m) {
     worst = std::max(worst, length(p - f));
   }
   return worst;
-}
-
-double diagonal_of(const Mesh& m) {
-  if (m.positions.empty()) return 0;
-  Vec3 lo = m.positions[0], hi = lo;
-  for (const Vec3& p : m.positions)
-    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
-  return length(hi - lo);
 }
 
 void check_options(const LodOptions& o) {
@@ -155,7 +148,7 @@ LodChain build_lod_chain(const Mesh& input, const ProgressiveMesh& pm, const Lod
   LodChain chain;
   chain.view = options.view;
   chain.sphere = bounding_sphere(input);
-  chain.bbox_diagonal = diagonal_of(input);
+  chain.bbox_diagonal = bbox_diagonal(input);
   chain.input_triangles = static_cast<uint32_t>(input.triangles.size());
 
   LodLevel first;

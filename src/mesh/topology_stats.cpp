@@ -272,4 +272,12 @@ SceneStats compute_stats(const Scene& scene) {
   return out;
 }
 
+double bbox_diagonal(const Mesh& mesh) {
+  if (mesh.positions.empty()) return 0;
+  Vec3 lo = mesh.positions[0], hi = lo;
+  for (const Vec3& p : mesh.positions)
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  return length(hi - lo);
+}
+
 }  // namespace boundlod
