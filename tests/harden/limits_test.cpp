@@ -59,6 +59,12 @@ struct Isolated {
   std::string message;
 };
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 // Runs `read` in a child process with `timeout_s` seconds of wall time.
 Isolated run_isolated(const std::function<void()>& read, unsigned timeout_s) {
   int fds[2];
@@ -69,9 +75,12 @@ Isolated run_isolated(const std::function<void()>& read, unsigned timeout_s) {
     close(fds[0]);
     alarm(timeout_s);
     // 4 GB of address space: a reader that tries to allocate for a huge file fails here instead of
-    // taking the (shared) machine's memory.
-    const rlimit as{4ull << 30, 4ull << 30};
-    setrlimit(RLIMIT_AS, &as);
+    // taking the (shared) machine's memory. Not under AddressSanitizer, whose shadow memory alone
+    // reserves terabytes of address space; the peak-RSS check below still bounds memory there.
+    if (!kAddressSanitizer) {
+      const rlimit as{4ull << 30, 4ull << 30};
+      setrlimit(RLIMIT_AS, &as);
+    }
     { std::ofstream("/proc/self/clear_refs") << "5"; }  // peak RSS := current RSS
     const long before = vm_hwm_kb();
     int code = 1;
