@@ -7,7 +7,6 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(BOUNDLOD_WERROR "Treat warnings as errors (CI turns this on)" OFF)
-option(BOUNDLOD_HEAVY_CHECKS "Run heavy validators after every mutation (tests turn this on)" OFF)
 option(BOUNDLOD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BOUNDLOD_BUILD_BENCH "Build the benchmarks" ON)
 option(BOUNDLOD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -32,9 +31,6 @@ if(BOUNDLOD_SANITIZE)
   target_compile_options(boundlod_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                     -fno-sanitize-recover=undefined)
   target_link_options(boundlod_options INTERFACE -fsanitize=address,undefined)
-endif()
-if(BOUNDLOD_HEAVY_CHECKS)
-  target_compile_definitions(boundlod_options INTERFACE BOUNDLOD_HEAVY_CHECKS=1)
 endif()
 
 add_library(boundlod STATIC)

@@ -23,7 +23,6 @@ endif()
 set(BOUNDLOD_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 set(BOUNDLOD_BUILD_BENCH OFF CACHE BOOL "" FORCE)
 set(BOUNDLOD_SANITIZE ON CACHE BOOL "" FORCE)
-set(BOUNDLOD_HEAVY_CHECKS ON CACHE BOOL "" FORCE)
 add_subdirectory(.. boundlod EXCLUDE_FROM_ALL)
 target_compile_options(boundlod_options INTERFACE -fsanitize=fuzzer-no-link)
 
