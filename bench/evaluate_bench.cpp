@@ -30,15 +30,15 @@
 #include "mesh/connectivity.h"
 #include "mesh/split.h"
 
+#include "bench_util.h"
+
 namespace {
+
+using boundlod::bench::models_dir;
+using boundlod::bench::split_list;
 
 using namespace boundlod;
 using Clock = std::chrono::steady_clock;
-
-std::filesystem::path models_dir() {
-  if (const char* env = std::getenv("BOUNDLOD_MODELS"); env && *env) return env;
-  return BOUNDLOD_DEFAULT_MODELS;
-}
 
 const char* candidate_name(Candidate c) {
   switch (c) {
@@ -193,18 +193,6 @@ void bench_model(const Fresh& f, int repeat) {
   for (const Run& r : best)
     for (size_t i = 0; i < common.size(); ++i) common[i] &= r.samples[i].reason == Reject::None;
   for (size_t c = 0; c < best.size(); ++c) report(f, configs[c], best[c], repeat, common);
-}
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= s.size()) {
-    size_t end = s.find(',', start);
-    if (end == std::string::npos) end = s.size();
-    if (end > start) out.push_back(s.substr(start, end - start));
-    start = end + 1;
-  }
-  return out;
 }
 
 }  // namespace

@@ -8,12 +8,11 @@
 #include "boundlod/generate.h"
 #include "boundlod/io.h"
 
+#include "bench_util.h"
+
 namespace {
 
-std::filesystem::path models_dir() {
-  if (const char* env = std::getenv("BOUNDLOD_MODELS"); env && *env) return env;
-  return BOUNDLOD_DEFAULT_MODELS;
-}
+using boundlod::bench::models_dir;
 
 size_t triangles(const boundlod::Scene& s) {
   size_t n = 0;

@@ -36,17 +36,17 @@
 #include "boundlod/measure.h"
 #include "boundlod/simplify.h"
 
+#include "bench_util.h"
+
 namespace {
+
+using boundlod::bench::models_dir;
+using boundlod::bench::split_list;
 
 using namespace boundlod;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::filesystem::path models_dir() {
-  if (const char* env = std::getenv("BOUNDLOD_MODELS"); env && *env) return env;
-  return BOUNDLOD_DEFAULT_MODELS;
-}
 
 struct Args {
   std::set<std::string> sections = {"table1", "meshopt"};
@@ -58,18 +58,6 @@ struct Args {
   int scale_n = 1000;       // 2·n² triangles
   double scale_ratio = 0;   // 0 = the full progressive mesh
 };
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= s.size()) {
-    size_t end = s.find(',', start);
-    if (end == std::string::npos) end = s.size();
-    if (end > start) out.push_back(s.substr(start, end - start));
-    start = end + 1;
-  }
-  return out;
-}
 
 // Returns false (and an empty mesh) when a model file is missing.
 bool load(const std::string& name, const Args& args, Mesh& mesh, std::string& label) {
