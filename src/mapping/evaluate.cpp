@@ -169,7 +169,7 @@ Vec2 texture_at(const Local& L, Vec2 p, const std::vector<CellPoint>& points) {
 // Overlay, height and boxes for one planar position; returns false on numerical doubt.
 bool evaluate_position(const Local& L, Vec2 p, const BorderPlan& plan, const CollapseOptions& options,
                        CollapseEvaluation& out, std::vector<CellPoint>& points) {
-  OverlayInput in{&L.nb, &L.frame, L.pos.data(), L.q.data(), p, plan.fixed, plan.moved, -1};
+  OverlayInput in{&L.nb, &L.frame, L.pos.data(), L.q.data(), p, plan.fixed, plan.moved, -1, options.exhaustive_crossings};
   if (plan.moved >= 0) in.moved_new_tri = plan.fixed == 0 ? 0 : L.nb.new_count() - 1;
   if (!build_overlay(in, points)) return false;
   const Vec3 d = L.frame.d;

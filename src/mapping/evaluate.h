@@ -40,6 +40,7 @@ struct CollapseOptions {
   bool quadric_hint = true;         // try the neighbourhood's quadric optimum as the first position
   std::vector<CellPoint>* record_overlay = nullptr;  // tests: receives the chosen overlay's points
   bool cost_only = false;  // only `bound` is needed (queue ordering): skip the rest of the result
+  bool exhaustive_crossings = false;  // tests: the overlay tests every old/new edge pair
 };
 
 // What the simplifier's state looks like to the evaluator.

@@ -70,10 +70,11 @@ bool may_contain(Vec2 a, Vec2 b, Vec2 c, Vec2 x) {
 }
 
 // An old vertex (a or b) lies in some new triangle(s): the new surface there vs. the vertex itself.
-bool add_old_vertex(const OverlayInput& in, int local, uint64_t fan_mask, std::vector<CellPoint>& out) {
+// Returns the new triangles that may contain it (0: none, certainly outside all).
+uint64_t add_old_vertex(const OverlayInput& in, int local, uint64_t fan_mask, std::vector<CellPoint>& out) {
   const int n = in.nb->new_count();
   const Vec2 x = in.local_q[local];
-  bool found = false;
+  uint64_t found = 0;
   for (int j = 0; j < n; ++j) {
     NewTri nt = new_tri(in, j);
     // A vertex moved onto g's border edge lies on it by construction (up to the rounding of
@@ -83,7 +84,7 @@ bool add_old_vertex(const OverlayInput& in, int local, uint64_t fan_mask, std::v
     double slope;
     Vec3 n0 = new_surface(in, j, x, slope);
     out.push_back({x, n0 - in.local_pos[local], slope, fan_mask, bit(j)});
-    found = true;
+    found |= bit(j);
   }
   return found;
 }
@@ -178,14 +179,63 @@ void collect_old_edges(const EdgeNeighborhood& nb, std::vector<OldEdge>& edges) 
   }
 }
 
-void add_crossings(const OverlayInput& in, std::vector<CellPoint>& out) {
+// The spokes crossed when walking the wedges around g from wedge j0 in direction ccw / cw, up to
+// wedge j1 (end_wedge) or up to ring vertex i's spoke (end_wedge false, j1 = i), at most once
+// around. New triangle j is the wedge between spokes j and j + 1.
+uint64_t walk_wedges(int j0, int j1, bool end_wedge, bool ccw, int m) {
+  uint64_t mask = 0;
+  int w = j0;
+  for (int steps = 0; steps < m; ++steps) {
+    if (end_wedge && w == j1) break;
+    const int spoke = ccw ? (w + 1) % m : w;  // the spoke through which the walk leaves wedge w
+    if (!end_wedge && spoke == j1) break;     // reached the end vertex's own spoke
+    mask |= bit(spoke);
+    w = ccw ? (w + 1) % m : (w + m - 1) % m;
+  }
+  return mask;
+}
+
+// The spokes g – ring[j] that old edge e may cross. When g is free and its fan valid, the new
+// triangles tile the polygon as a star around g (§4.2: g is in the kernel), so a point of the
+// polygon seen from g at spoke j's angle lies on spoke j: an old edge (inside the polygon, not
+// through g) crosses exactly the spokes whose angles lie within its angular sweep around g, which
+// the walk through the wedges from one end to the other finds (ring order is angular order). A
+// ring vertex sits on its own spoke; a or b lies in the wedges `wedges[·]` (every wedge that may
+// contain it). The spokes bounding those wedges are added too, so the mask only over-
+// approximates; each spoke in it is still tested exactly. Anything in doubt: every spoke.
+uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t wedges[2]) {
   const int m = in.nb->ring_size();
+  const uint64_t every = m == 64 ? ~uint64_t{0} : bit(m) - 1;
+  if (in.fixed >= 0 || in.moved >= 0 || !in.nb->closed || in.exhaustive_crossings) return every;
+  const Sign turn = geom::orient2d(in.p, in.local_q[e.x0], in.local_q[e.x1]);
+  if (turn == Sign::Uncertain) return every;  // the edge may pass through g
+  const bool ccw = turn == Sign::Positive;
+  auto bounding = [m](uint64_t ws) {
+    uint64_t mask = 0;
+    for (; ws; ws &= ws - 1) mask |= bit(__builtin_ctzll(ws)) | bit((__builtin_ctzll(ws) + 1) % m);
+    return mask;
+  };
+  // e.x0 is a or b (every old interior edge has one of them); e.x1 is b or a ring vertex.
+  uint64_t mask = bounding(wedges[e.x0]) | (e.x1 < 2 ? bounding(wedges[e.x1]) : 0);
+  for (uint64_t w0 = wedges[e.x0]; w0; w0 &= w0 - 1) {
+    const int j0 = __builtin_ctzll(w0);
+    if (e.x1 >= 2) {
+      mask |= walk_wedges(j0, e.x1 - 2, false, ccw, m);
+      continue;
+    }
+    for (uint64_t w1 = wedges[e.x1]; w1; w1 &= w1 - 1) mask |= walk_wedges(j0, __builtin_ctzll(w1), true, ccw, m);
+  }
+  return mask;
+}
+
+void add_crossings(const OverlayInput& in, const uint64_t wedges[2], std::vector<CellPoint>& out) {
   thread_local std::vector<OldEdge> edges;
   collect_old_edges(*in.nb, edges);
   for (const OldEdge& e : edges) {
     if (e.x0 == in.fixed || e.x1 == in.fixed) continue;  // it meets g at the pinned vertex
     const Vec2 q0 = in.local_q[e.x0], q1 = in.local_q[e.x1];
-    for (int j = 0; j < m; ++j) {
+    for (uint64_t spokes = spokes_to_test(in, e, wedges); spokes; spokes &= spokes - 1) {
+      const int j = __builtin_ctzll(spokes);
       const int w = 2 + j;  // new edge g – ring[j]
       if (e.x0 == w || e.x1 == w) continue;  // they meet at the ring vertex, already a cell vertex
       // Cheap rejection first: both ends of one segment certainly on the same side of the other.
@@ -221,10 +271,11 @@ bool build_overlay(const OverlayInput& in, std::vector<CellPoint>& out) {
   for (int k : in.nb->fan_b) fan_b |= bit(k);
   add_ring_vertices(in, out);
   // A pinned vertex is where g is: the generated vertex's point below stands for it.
-  if (in.fixed != 0 && !add_old_vertex(in, 0, fan_a, out)) return false;
-  if (in.fixed != 1 && !add_old_vertex(in, 1, fan_b, out)) return false;
+  uint64_t wedges[2] = {0, 0};  // the new triangles a and b lie in
+  if (in.fixed != 0 && !(wedges[0] = add_old_vertex(in, 0, fan_a, out))) return false;
+  if (in.fixed != 1 && !(wedges[1] = add_old_vertex(in, 1, fan_b, out))) return false;
   if (!add_generated_vertex(in, out)) return false;
-  add_crossings(in, out);
+  add_crossings(in, wedges, out);
   return true;
 }
 

@@ -48,6 +48,9 @@ struct OverlayInput {
   // belongs to new triangle `moved_new_tri` (the arc-length mapping of the border chain).
   int moved = -1;
   int moved_new_tri = -1;
+  // Tests: look for crossings between every old interior edge and every new edge (the slow,
+  // obviously complete version) instead of only the spokes within each old edge's angular sweep.
+  bool exhaustive_crossings = false;
 };
 
 // Appends every cell vertex of the overlay to `out`. Returns false if a point could not be

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "boundlod/generate.h"
+#include "boundlod/simplify.h"
 #include "mapping/evaluate.h"
 #include "mapping/frame.h"
 #include "mapping/one_to_one.h"
@@ -239,6 +240,44 @@ TEST(Evaluate, PaperHeightRuleAlsoHolds) {
     ASSERT_TRUE(direct.ok());
     EXPECT_LE(direct.bound, paper.bound * (1 + 1e-12));
   }
+}
+
+// The overlay only tests the spokes within each old edge's angular sweep around g: it must find
+// exactly the crossings that testing every old/new edge pair finds.
+TEST(Evaluate, AngularSweepFindsEveryCrossingThatExhaustiveSearchFinds) {
+  int compared = 0, points = 0;
+  // Coarse meshes too: few, wide wedges, where an edge's sweep spans most of the ring.
+  const Mesh coarse = extract_lod(simplify(make_wrinkled_torus(24), {.target_triangles = 60}).pm, 60);
+  const Mesh coarse_sphere = extract_lod(simplify(jitter(make_sphere(12, 18), 0.03, 14), {.target_triangles = 40}).pm, 40);
+  for (const Mesh& m : {make_terrain(16, 0.3, 11), jitter(make_sphere(12, 18), 0.03, 12),
+                        jitter(make_wrinkled_torus(16), 0.02, 13), coarse, coarse_sphere, make_sphere(3, 4)}) {
+    Connectivity c = build_connectivity(m.triangles, m.positions.size());
+    std::vector<Box> boxes(m.triangles.size());
+    MeshView view{&c, &m.positions, &boxes};
+    std::vector<CellPoint> fast, slow;
+    for (uint32_t h = 0; h < c.twin.size(); ++h) {
+      if (c.twin[h] == kNone || c.twin[h] < h) continue;
+      for (bool all : {false, true}) {  // all: every candidate position, the midpoint on a–b too
+        CollapseOptions opt{.try_all_candidates = all, .record_overlay = &fast};
+        CollapseEvaluation a = evaluate_collapse(view, h, opt);
+        opt.record_overlay = &slow;
+        opt.exhaustive_crossings = true;
+        CollapseEvaluation b = evaluate_collapse(view, h, opt);
+        ASSERT_EQ(a.reason, b.reason);
+        if (!a.ok()) continue;
+        ASSERT_EQ(a.bound, b.bound);
+        ASSERT_EQ(fast.size(), slow.size());
+        for (size_t i = 0; i < fast.size(); ++i) {
+          ASSERT_EQ(fast[i].where.x, slow[i].where.x);
+          ASSERT_EQ(fast[i].where.y, slow[i].where.y);
+          ASSERT_EQ(fast[i].new_mask, slow[i].new_mask);
+        }
+        ++compared, points += static_cast<int>(fast.size());
+      }
+    }
+  }
+  std::printf("%d collapses, %d cell points identical\n", compared, points);
+  EXPECT_GT(compared, 3000);
 }
 
 TEST(Evaluate, BorderCollapsesHoldAgainstBruteForce) {
