@@ -245,17 +245,20 @@ void add_crossings(const OverlayInput& in, const uint64_t wedges[2], std::vector
       if (lo > hi) continue;
       crossing_interval(in.p, in.local_q[w], q0, q1, rlo, rhi);
       if (rlo > rhi) continue;
+      // The crossing lies on spoke j, where the new triangles on both sides of it agree: one of
+      // them (its plane extended) gives D at both ends of the interval, and D at the true
+      // crossing is a convex combination of those two values (D is affine along the old edge
+      // within that triangle), which is what both triangles' boxes must hold.
+      const uint64_t sides = new_tris_at_ring(*in.nb, j);
+      const int nj = __builtin_ctzll(sides);
       bool first = true;
       for (double s : {lo, hi}) {
         Vec2 x = q0 + s * (q1 - q0);
         Vec3 o = in.local_pos[e.x0] + s * (in.local_pos[e.x1] - in.local_pos[e.x0]);
-        for (uint64_t nm = new_tris_at_ring(*in.nb, j); nm; nm &= nm - 1) {
-          const int nj = __builtin_ctzll(nm);
-          double slope;
-          Vec3 n0 = new_surface(in, nj, x, slope);
-          out.push_back({x, n0 - o, slope, e.tris, bit(nj), false, first});
-          first = false;
-        }
+        double slope;
+        Vec3 n0 = new_surface(in, nj, x, slope);
+        out.push_back({x, n0 - o, slope, e.tris, sides, false, first});
+        first = false;
         if (lo == hi) break;
       }
     }

@@ -220,6 +220,15 @@ TEST(Evaluate, OverlayAndBoxesHoldOnWrinkledTorus) {
   EXPECT_GT(s.collapsible, s.evaluated / 2);
 }
 
+TEST(Evaluate, OverlayAndBoxesHoldOnCoarseMeshes) {
+  // Few, wide triangles per neighbourhood: long crossings, edges sweeping most of a ring.
+  Stats s = check_mesh(extract_lod(simplify(make_wrinkled_torus(30), {.target_triangles = 120}).pm, 120), true, 8);
+  report("coarse torus", s);
+  Stats t = check_mesh(extract_lod(simplify(make_terrain(20, 0.2, 3), {.target_triangles = 60}).pm, 60), true, 9);
+  report("coarse terrain", t);
+  EXPECT_GT(s.collapsible + t.collapsible, 50);
+}
+
 TEST(Evaluate, PaperHeightRuleAlsoHolds) {
   Mesh m = make_terrain(12, 0.3, 9);
   Connectivity c = build_connectivity(m.triangles, m.positions.size());
