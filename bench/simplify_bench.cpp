@@ -100,7 +100,7 @@ void section_table1(const Args& args) {
   const Case cases[] = {
       {"ours Complete", {.strategy = Strategy::Complete}},
       {"ours Lazy", {.strategy = Strategy::Lazy}},
-      {"ours Lazy paper-height", {.strategy = Strategy::Lazy, .paper_height = true}},
+      {"ours Lazy box-height", {.strategy = Strategy::Lazy, .paper_height = false}},
   };
   for (const Case& c : cases) {
     SimplifyResult best;

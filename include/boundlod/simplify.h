@@ -27,7 +27,10 @@ struct SimplifyOptions {
   uint32_t target_triangles = 0;  // stop once the mesh has at most this many triangles
   double max_error = std::numeric_limits<double>::infinity();  // never let the bound exceed this
   Strategy strategy = Strategy::Lazy;
-  bool paper_height = false;  // §5.2's height rule (min incremental deviation) instead of min bound
+  // §5.2's height rule (the generated vertex's height minimises the incremental deviation). False:
+  // the height that minimises the resulting box bound (§5.3), a golden-section search that costs
+  // ~20 box evaluations per collapse and measured no better on the bunny (docs/design.md).
+  bool paper_height = true;
   bool heavy_checks = false;  // validate the connectivity around every collapse (tests)
   // §6: carry texture coordinates through the mapping. Vertices on a UV seam are then locked
   // (seams are not yet simplified as shared borders), which limits how far a textured mesh can

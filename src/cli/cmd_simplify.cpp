@@ -22,7 +22,7 @@ struct SimplifyArgs {
   std::string input, output, error, strategy = "lazy";
   uint32_t triangles = 0;
   double ratio = 0;
-  bool json = false, paper_height = false, weld_parts = false, keep_uvs = false;
+  bool json = false, box_height = false, weld_parts = false, keep_uvs = false;
   int threads = 0;
 };
 
@@ -38,7 +38,7 @@ void run(const SimplifyArgs& args) {
   if (args.triangles) options.target_triangles = args.triangles;
   if (args.ratio > 0) options.target_triangles = static_cast<uint32_t>(std::floor(args.ratio * input_triangles));
   options.strategy = args.strategy == "complete" ? Strategy::Complete : Strategy::Lazy;
-  options.paper_height = args.paper_height;
+  options.paper_height = !args.box_height;
   options.keep_uvs = args.keep_uvs;
 
   auto t0 = std::chrono::steady_clock::now();
@@ -102,7 +102,8 @@ void add_simplify_command(CLI::App& app, Context& ctx) {
   tri->excludes(ratio);
   cmd->add_option("--strategy", args.strategy, "Re-evaluation strategy (§7.1)")
       ->check(CLI::IsMember({"lazy", "complete"}));
-  cmd->add_flag("--paper-height", args.paper_height, "Place vertices by the paper's incremental rule (§5.2)");
+  cmd->add_flag("--box-height", args.box_height,
+                "Place each vertex at the height minimising its box bound (§5.3) instead of the paper's rule (§5.2)");
   cmd->add_flag("--keep-uvs", args.keep_uvs,
                 "Carry texture coordinates through the mapping (UV-seam vertices are kept fixed)");
   cmd->add_flag("--weld-parts", args.weld_parts, "Merge parts that share vertex positions into one surface first");
