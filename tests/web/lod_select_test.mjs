@@ -1,0 +1,145 @@
+// The viewer's LOD rule (web/viewer/lod_select.js) against a brute-force projection: three.js's
+// own perspective camera, placed at random, projects a segment of each level's bound at the
+// nearest point of the bounding sphere, and the pixels it spans on screen decide the level.
+// Usage: node lod_select_test.mjs WEB_DIR   (WEB_DIR = the repository's web/, with node_modules)
+import assert from "node:assert/strict";
+import path from "node:path";
+import test from "node:test";
+import { pathToFileURL } from "node:url";
+
+const web = process.argv[2];
+if (!web) throw new Error("usage: node lod_select_test.mjs WEB_DIR");
+const THREE = await import(pathToFileURL(path.join(web, "node_modules/three/build/three.module.js")));
+const { projectedPixels, selectLevel, allowedBound } = await import(pathToFileURL(path.join(web, "viewer/lod_select.js")));
+
+// A small deterministic generator (mulberry32), so a failure can be replayed.
+function rng(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+const logUniform = (r, lo, hi) => lo * Math.pow(hi / lo, r());
+
+// A random chain like `boundlod lod` writes: triangles halving, bounds growing (sometimes not,
+// to check that the rule does not rely on it).
+function randomLevels(r) {
+  const n = 1 + Math.floor(r() * 10);
+  const levels = [];
+  let triangles = Math.floor(logUniform(r, 100, 1e6)), bound = logUniform(r, 1e-9, 1e-3);
+  for (let i = 0; i < n; ++i) {
+    levels.push({ triangles, bound });
+    triangles = Math.max(1, Math.ceil(triangles / 2));
+    bound = r() < 0.9 ? bound * logUniform(r, 1, 20) : bound * r();
+  }
+  return levels;
+}
+
+// Pixels spanned on screen by a segment of length `bound` perpendicular to the view axis at the
+// sphere's nearest point, through a real camera at a random place and orientation.
+function bruteForcePixels(r, bound, view) {
+  const depth = view.distance - view.radius;
+  const camera = new THREE.PerspectiveCamera(view.fovDegrees, 0.5 + 2 * r(), depth / 4, depth * 4);
+  // Within `depth` of the origin: rounding of the world coordinates stays far below a pixel.
+  camera.position.set(r() - 0.5, r() - 0.5, r() - 0.5).multiplyScalar(2 * depth);
+  const dir = new THREE.Vector3(r() - 0.5, r() - 0.5, r() - 0.5).normalize();
+  camera.lookAt(camera.position.clone().addScaledVector(dir, view.distance));
+  camera.updateMatrixWorld();
+  camera.updateProjectionMatrix();
+  const up = new THREE.Vector3().setFromMatrixColumn(camera.matrixWorld, 1).normalize();
+  const near = camera.position.clone().addScaledVector(dir, depth);
+  const a = near.clone().addScaledVector(up, -bound / 2).project(camera);
+  const b = near.clone().addScaledVector(up, bound / 2).project(camera);
+  return (Math.abs(b.y - a.y) / 2) * view.heightPixels;  // NDC spans 2 over H pixels
+}
+
+function randomView(r, levels) {
+  const radius = logUniform(r, 1e-3, 1e3);
+  // Distances from inside the sphere to far beyond the coarsest level's switch.
+  const far = radius + (levels[levels.length - 1].bound * 4000) / 0.2;
+  return {
+    radius,
+    distance: r() < 0.05 ? radius * r() : radius + logUniform(r, 1e-6 * far, far),
+    heightPixels: Math.floor(100 + r() * 4000),
+    fovDegrees: 10 + r() * 110,
+    pixels: 0.5 + r() * 19.5,
+  };
+}
+
+test("projectedPixels matches the camera's projection", () => {
+  const r = rng(1);
+  for (let k = 0; k < 5000; ++k) {
+    const levels = randomLevels(r);
+    const view = randomView(r, levels);
+    if (view.distance <= view.radius) continue;
+    const bound = levels[levels.length - 1].bound;
+    const expected = bruteForcePixels(r, bound, view);
+    const got = projectedPixels(bound, view.distance, view.radius, view.heightPixels, view.fovDegrees);
+    // Double rounding through the matrices: ~1e-16 of the depth, far below 1e-9 pixels.
+    assert.ok(Math.abs(got - expected) <= 1e-9 * expected + 1e-9, `case ${k}: ${got} vs ${expected}`);
+  }
+});
+
+test("selectLevel picks the coarsest level that projects to at most P pixels (brute force)", () => {
+  const r = rng(2);
+  let compared = 0, borderline = 0, coarser = 0;
+  for (let k = 0; k < 5000; ++k) {
+    const levels = randomLevels(r);
+    const view = randomView(r, levels);
+    let expected = 0, nearTie = false;
+    if (view.distance > view.radius) {
+      for (let i = 1; i < levels.length; ++i) {
+        const px = bruteForcePixels(r, levels[i].bound, view);
+        if (Math.abs(px - view.pixels) <= 1e-9 * view.pixels) nearTie = true;
+        if (px <= view.pixels && levels[i].triangles < levels[expected].triangles) expected = i;
+      }
+    }
+    if (nearTie) {
+      ++borderline;  // rounding of the two computations may differ exactly at the threshold
+      continue;
+    }
+    const got = selectLevel(levels, view);
+    assert.equal(got, expected, `case ${k}: ${JSON.stringify({ levels, view })}`);
+    ++compared;
+    if (got > 0) ++coarser;
+  }
+  assert.ok(compared >= 4900, `only ${compared} cases compared (${borderline} at the threshold)`);
+  assert.ok(coarser >= 1000 && coarser <= compared - 500, `degenerate sample: ${coarser} chose a coarser level`);
+});
+
+test("selectLevel never coarsens when the eye comes nearer or P shrinks (monotone bounds)", () => {
+  const r = rng(3);
+  for (let k = 0; k < 3000; ++k) {
+    const levels = randomLevels(r);
+    for (let i = 1; i < levels.length; ++i) levels[i].bound = Math.max(levels[i].bound, levels[i - 1].bound);
+    const view = randomView(r, levels);
+    const level = selectLevel(levels, view);
+    const nearer = { ...view, distance: view.radius + (view.distance - view.radius) * r() };
+    const stricter = { ...view, pixels: view.pixels * r() };
+    assert.ok(selectLevel(levels, nearer) <= level, `case ${k}: nearer`);
+    assert.ok(selectLevel(levels, stricter) <= level, `case ${k}: stricter`);
+    assert.ok(levels[level].bound <= allowedBound(view) || level === 0, `case ${k}: allowedBound`);
+  }
+});
+
+test("the input is drawn inside the bounding sphere and for P = 0", () => {
+  const levels = [{ triangles: 100, bound: 0 }, { triangles: 50, bound: 1e-9 }];
+  assert.equal(selectLevel(levels, { distance: 0.5, radius: 1, heightPixels: 1000, fovDegrees: 45, pixels: 20 }), 0);
+  assert.equal(selectLevel(levels, { distance: 1, radius: 1, heightPixels: 1000, fovDegrees: 45, pixels: 20 }), 0);
+  assert.equal(selectLevel(levels, { distance: 1e9, radius: 1, heightPixels: 1000, fovDegrees: 45, pixels: 0 }), 0);
+});
+
+// (Off the exact thresholds on purpose: tan(45°) rounds to 1 − 2⁻⁵³ in double.)
+test("a hand-made case: bound 1 at depth 500 spans 1 pixel of 1000 at 90 degrees", () => {
+  const levels = [{ triangles: 8, bound: 0 }, { triangles: 4, bound: 1 }, { triangles: 2, bound: 2 }];
+  const view = { distance: 501.01, radius: 1, heightPixels: 1000, fovDegrees: 90, pixels: 1 };
+  assert.ok(Math.abs(projectedPixels(1, 501, 1, 1000, 90) - 1) < 1e-12);
+  assert.equal(selectLevel(levels, view), 1);
+  assert.equal(selectLevel(levels, { ...view, pixels: 2 }), 2);
+  assert.equal(selectLevel(levels, { ...view, distance: 500 }), 0);
+  assert.equal(selectLevel(levels, { ...view, distance: 1001.5 }), 2);
+});

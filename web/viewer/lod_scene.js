@@ -1,0 +1,154 @@
+// A GLB from `boundlod lod` as per-part LOD switches (docs/lod.md "GLB layout"): each part is a
+// scene root node `<part>_lod0` whose MSFT_lod.ids name the coarser levels' nodes (kept out of
+// the scene by MSFT_lod), and every level's node carries `extras` with its guaranteed bound and
+// triangle count, and the part's bounding sphere. The switch itself is lod_select.js.
+import * as THREE from "three";
+import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
+
+import { selectLevel } from "./lod_select.js";
+
+// One colour per level for the wireframe mode (the paper's lion: each part coloured by the level
+// it is drawing). Level 0 white; then a spectrum from green (fine) to red (coarse).
+export const kLevelColours = ["#ffffff", "#4caf50", "#8bc34a", "#cddc39", "#ffeb3b", "#ffc107", "#ff9800",
+                              "#ff5722", "#f44336", "#e91e63", "#9c27b0", "#673ab7"];
+export const levelColour = (i) => kLevelColours[Math.min(i, kLevelColours.length - 1)];
+
+function triangleCount(object) {
+  let n = 0;
+  object.traverse((o) => {
+    if (!o.isMesh) return;
+    const g = o.geometry;
+    n += (g.index ? g.index.count : g.attributes.position.count) / 3;
+  });
+  return n;
+}
+
+// The part's levels from its nodes' extras; a GLB without them (any other file) gives one level
+// per node (coarser ones never chosen) and a bounding sphere computed here, so the page still
+// shows it.
+function partFromObjects(name, objects) {
+  const levels = objects.map((object, i) => {
+    const x = object.userData ?? {};
+    return {
+      index: Number.isInteger(x.boundlod_level) ? x.boundlod_level : i,
+      triangles: Number.isFinite(x.triangles) ? x.triangles : triangleCount(object),
+      // Without a bound a coarser level is never known to be good enough: Infinity keeps it off.
+      bound: Number.isFinite(x.bound) ? x.bound : i === 0 ? 0 : Infinity,
+      object,
+    };
+  });
+  const x0 = objects[0].userData ?? {};
+  let center, radius;
+  if (Array.isArray(x0.sphere_center) && Number.isFinite(x0.sphere_radius)) {
+    center = new THREE.Vector3().fromArray(x0.sphere_center);
+    radius = x0.sphere_radius;
+  } else {
+    const box = new THREE.Box3().setFromObject(objects[0]);
+    const sphere = box.getBoundingSphere(new THREE.Sphere());
+    // setFromObject is in world space; with no parent yet that is the node's own frame times its
+    // matrix, so undo the matrix to keep `center` in the node's coordinates like the extras.
+    center = sphere.center.applyMatrix4(objects[0].matrix.clone().invert());
+    radius = sphere.radius;
+  }
+  return { name, levels, center, radius, hasBounds: Number.isFinite(x0.bound) };
+}
+
+export async function loadLodParts(url) {
+  const gltf = await new GLTFLoader().loadAsync(url);
+  const { parser } = gltf;
+  const json = parser.json;
+  const roots = json.scenes?.[json.scene ?? 0]?.nodes ?? [];
+  const parts = [];
+  for (const nodeIndex of roots) {
+    const def = json.nodes[nodeIndex];
+    const ids = def.extensions?.MSFT_lod?.ids ?? [];
+    const objects = await Promise.all([nodeIndex, ...ids].map((i) => parser.getDependency("node", i)));
+    for (const o of objects) o.removeFromParent();
+    const name = (def.name ?? `part${parts.length}`).replace(/_lod0$/, "");
+    parts.push(partFromObjects(name, objects));
+  }
+  return parts;
+}
+
+// The union of the parts' spheres (centre of the boxes around them; radius that holds them all).
+export function sceneSphere(parts) {
+  const box = new THREE.Box3();
+  for (const p of parts) {
+    const c = p.center.clone().applyMatrix4(p.levels[0].object.matrix);
+    box.expandByPoint(c.clone().addScalar(p.radius)).expandByPoint(c.clone().addScalar(-p.radius));
+  }
+  const center = box.getCenter(new THREE.Vector3());
+  let radius = 0;
+  for (const p of parts) {
+    const c = p.center.clone().applyMatrix4(p.levels[0].object.matrix);
+    radius = Math.max(radius, c.distanceTo(center) + p.radius);
+  }
+  return { center, radius: radius || 1 };
+}
+
+// One copy of the whole model: per part a group holding every level (only the chosen one
+// visible). Copy 0 uses the loaded objects, the others clones sharing geometry and materials.
+export function buildInstance(parts, copy) {
+  const root = new THREE.Group();
+  const switches = parts.map((part) => {
+    const group = new THREE.Group();
+    const meshes = part.levels.map((level) => {
+      const object = copy === 0 ? level.object : level.object.clone();
+      object.visible = false;
+      group.add(object);
+      return object;
+    });
+    root.add(group);
+    return { part, meshes, current: -1 };
+  });
+  return { root, switches };
+}
+
+const scratch = new THREE.Vector3();
+
+// Chooses and shows each part's level in one instance for this camera; returns its triangles.
+export function updateInstance(instance, camera, heightPixels, pixels) {
+  let triangles = 0;
+  for (const sw of instance.switches) {
+    const node = sw.meshes[0];
+    const centre = scratch.copy(sw.part.center).applyMatrix4(node.matrixWorld);
+    const view = {
+      distance: camera.position.distanceTo(centre),
+      radius: sw.part.radius * node.matrixWorld.getMaxScaleOnAxis(),
+      heightPixels,
+      fovDegrees: camera.fov,
+      pixels,
+    };
+    const level = selectLevel(sw.part.levels, view);
+    if (level !== sw.current) {
+      sw.meshes.forEach((m, i) => (m.visible = i === level));
+      sw.current = level;
+    }
+    sw.distance = view.distance;
+    sw.radius = view.radius;
+    triangles += sw.part.levels[level].triangles;
+  }
+  return triangles;
+}
+
+// Wireframe materials, one per level colour, shared by every part. The solid material is kept
+// in a WeakMap, not userData: clone() deep-copies userData through JSON.
+const wireMaterials = new Map();
+const solidMaterials = new WeakMap();
+function wireMaterial(level) {
+  if (!wireMaterials.has(level))
+    wireMaterials.set(level, new THREE.MeshBasicMaterial({ color: levelColour(level), wireframe: true }));
+  return wireMaterials.get(level);
+}
+
+export function setWireframe(instance, on) {
+  for (const sw of instance.switches) {
+    sw.meshes.forEach((object, level) =>
+      object.traverse((o) => {
+        if (!o.isMesh) return;
+        if (!solidMaterials.has(o)) solidMaterials.set(o, o.material);
+        o.material = on ? wireMaterial(level) : solidMaterials.get(o);
+      }),
+    );
+  }
+}
