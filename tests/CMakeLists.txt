@@ -20,5 +20,6 @@ add_subdirectory(simplify)
 add_subdirectory(measure)
 add_subdirectory(lod)
 add_subdirectory(harden)
+add_subdirectory(web)
 
 gtest_discover_tests(boundlod_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

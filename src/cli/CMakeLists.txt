@@ -8,5 +8,12 @@ target_sources(boundlod_cli PRIVATE
   cmd_lod.cpp
   cmd_pm.cpp
   cmd_extract.cpp
+  cmd_view.cpp
+  static_server.cpp
   progress.cpp
 )
+# `boundlod view` serves web/ (viewer/ and node_modules/); this is where it looks last
+# (cmd_view.cpp: after $BOUNDLOD_WEB_DIR and the directory beside the executable).
+find_package(Threads REQUIRED)
+target_link_libraries(boundlod_cli PRIVATE Threads::Threads)
+target_compile_definitions(boundlod_cli PRIVATE BOUNDLOD_SOURCE_WEB_DIR="${PROJECT_SOURCE_DIR}/web")

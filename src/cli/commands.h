@@ -17,5 +17,6 @@ void add_simplify_command(CLI::App& app, Context& ctx);
 void add_lod_command(CLI::App& app, Context& ctx);
 void add_pm_command(CLI::App& app, Context& ctx);
 void add_extract_command(CLI::App& app, Context& ctx);
+void add_view_command(CLI::App& app, Context& ctx);
 
 }  // namespace boundlod::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   boundlod::cli::add_lod_command(app, ctx);
   boundlod::cli::add_pm_command(app, ctx);
   boundlod::cli::add_extract_command(app, ctx);
+  boundlod::cli::add_view_command(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

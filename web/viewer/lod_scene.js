@@ -104,17 +104,19 @@ export function buildInstance(parts, copy) {
   return { root, switches };
 }
 
-const scratch = new THREE.Vector3();
+const scratch = new THREE.Sphere();
 
-// Chooses and shows each part's level in one instance for this camera; returns its triangles.
-export function updateInstance(instance, camera, heightPixels, pixels) {
-  let triangles = 0;
+// Chooses and shows each part's level in one instance for this camera. Returns the triangles
+// drawn, and those of parts whose bounding sphere meets the view frustum (what is not culled).
+export function updateInstance(instance, camera, frustum, heightPixels, pixels) {
+  const count = { triangles: 0, inView: 0 };
   for (const sw of instance.switches) {
     const node = sw.meshes[0];
-    const centre = scratch.copy(sw.part.center).applyMatrix4(node.matrixWorld);
+    scratch.set(scratch.center.copy(sw.part.center).applyMatrix4(node.matrixWorld),
+                sw.part.radius * node.matrixWorld.getMaxScaleOnAxis());
     const view = {
-      distance: camera.position.distanceTo(centre),
-      radius: sw.part.radius * node.matrixWorld.getMaxScaleOnAxis(),
+      distance: camera.position.distanceTo(scratch.center),
+      radius: scratch.radius,
       heightPixels,
       fovDegrees: camera.fov,
       pixels,
@@ -126,9 +128,10 @@ export function updateInstance(instance, camera, heightPixels, pixels) {
     }
     sw.distance = view.distance;
     sw.radius = view.radius;
-    triangles += sw.part.levels[level].triangles;
+    count.triangles += sw.part.levels[level].triangles;
+    if (frustum.intersectsSphere(scratch)) count.inView += sw.part.levels[level].triangles;
   }
-  return triangles;
+  return count;
 }
 
 // Wireframe materials, one per level colour, shared by every part. The solid material is kept

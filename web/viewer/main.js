@@ -17,7 +17,7 @@ const kLapSeconds = 20;          // one turn of the circling instances
 const kHudIntervalMs = 250;      // the HUD's text and plot are redrawn 4 times a second
 
 const settings = { pixels: 1, wireframe: false, circling: false, count: 8, animate: true };
-const stats = { drawn: 0, full: 0, gpu: 0, fps: 0 };
+const stats = { drawn: 0, full: 0, inView: 0, fps: 0 };
 let parts = [], sphere = null, instances = [], time = 0, lastNow = null, lastHud = -Infinity;
 const frameTimes = [];
 
@@ -35,10 +35,12 @@ camera.add(headlight, headlight.target);
 scene.add(new THREE.HemisphereLight(0xffffff, 0x404050, 0.9));
 const controls = new OrbitControls(camera, renderer.domElement);
 const heightScratch = new THREE.Vector2();
+const frustum = new THREE.Frustum(), frustumMatrix = new THREE.Matrix4();
 
 function resize() {
-  renderer.setSize(window.innerWidth, window.innerHeight, false);
-  camera.aspect = window.innerWidth / Math.max(1, window.innerHeight);
+  const canvas = renderer.domElement;
+  renderer.setSize(canvas.clientWidth, canvas.clientHeight, false);
+  camera.aspect = canvas.clientWidth / Math.max(1, canvas.clientHeight);
   camera.updateProjectionMatrix();
 }
 
@@ -103,11 +105,15 @@ function tick(now) {
   updateClipPlanes();
   scene.updateMatrixWorld();
   const height = renderer.getDrawingBufferSize(heightScratch).y;
-  stats.drawn = 0;
-  for (const inst of instances) stats.drawn += updateInstance(inst, camera, height, settings.pixels);
+  frustum.setFromProjectionMatrix(frustumMatrix.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse));
+  stats.drawn = stats.inView = 0;
+  for (const inst of instances) {
+    const c = updateInstance(inst, camera, frustum, height, settings.pixels);
+    stats.drawn += c.triangles;
+    stats.inView += c.inView;
+  }
   stats.full = instances.length * parts.reduce((s, p) => s + p.levels[0].triangles, 0);
   renderer.render(scene, camera);
-  stats.gpu = renderer.info.render.triangles;
   frameTimes.push(now);
   while (frameTimes.length > 2 && now - frameTimes[0] > 1000) frameTimes.shift();
   const span = frameTimes[frameTimes.length - 1] - frameTimes[0];
@@ -123,7 +129,7 @@ const num = (v) => Math.round(v).toLocaleString("en-US");
 function updateHud(height) {
   $("tri-drawn").textContent = `${num(stats.drawn)} (${((100 * stats.drawn) / stats.full).toFixed(1)}%)`;
   $("tri-full").textContent = num(stats.full);
-  $("tri-gpu").textContent = num(stats.gpu);
+  $("tri-view").textContent = num(stats.inView);
   $("fps").textContent = stats.fps.toFixed(1);
   const rows = parts.slice(0, 24).map((p, i) => {
     const levels = instances.map((inst) => inst.switches[i].current);
@@ -152,7 +158,7 @@ function snapshot() {
     sceneRadius: sphere.radius,
     heightPixels: renderer.getDrawingBufferSize(heightScratch).y,
     fps: stats.fps,
-    triangles: { drawn: stats.drawn, full: stats.full, afterCulling: stats.gpu },
+    triangles: { drawn: stats.drawn, full: stats.full, inView: stats.inView },
     levels: instances[0].switches.map((s) => s.current),
     allLevels: instances.map((inst) => inst.switches.map((s) => s.current)),
     parts: parts.map((p) => ({ name: p.name, triangles: p.levels.map((l) => l.triangles),

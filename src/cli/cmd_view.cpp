@@ -1,0 +1,112 @@
+// `boundlod view FILE.glb [--port N]`: serves the web viewer (web/viewer, docs/viewer.md) and the
+// file on 127.0.0.1, and prints the URL to open. The page is static; this is only its server.
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "boundlod/error.h"
+#include "cli/commands.h"
+#include "cli/static_server.h"
+
+namespace boundlod::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ViewArgs {
+  std::string file;
+  uint16_t port = 8080;
+};
+
+// The URL the model is served at; the page reads it from ?model=.
+constexpr const char* kModelUrl = "/model.glb";
+
+bool is_web_dir(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "viewer" / "index.html", ec);
+}
+
+// The repository's web/ (viewer/ and node_modules/): $BOUNDLOD_WEB_DIR when set, else beside the
+// executable (build/<preset>/boundlod → ../../web; an install's bin/ → ../share/boundlod/web),
+// else the source tree this binary was built from.
+fs::path find_web_dir() {
+  if (const char* env = std::getenv("BOUNDLOD_WEB_DIR"); env && *env) {
+    if (!is_web_dir(env)) throw InputError(env, "", "BOUNDLOD_WEB_DIR has no viewer/index.html");
+    return env;
+  }
+  std::vector<fs::path> candidates;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    candidates.push_back(exe.parent_path() / ".." / ".." / "web");
+    candidates.push_back(exe.parent_path() / ".." / "share" / "boundlod" / "web");
+  }
+  candidates.push_back(BOUNDLOD_SOURCE_WEB_DIR);
+  for (const fs::path& c : candidates)
+    if (is_web_dir(c)) return fs::canonical(c);
+  throw InputError(BOUNDLOD_SOURCE_WEB_DIR, "",
+                   "the viewer's web/ directory was not found (set BOUNDLOD_WEB_DIR to the repository's web/)");
+}
+
+// Refuses what the page could not load, before anything is served: a missing or unreadable file,
+// or one that is not a binary glTF (12-byte header: magic "glTF", version 2, length).
+void check_glb(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec))
+    throw InputError(file.string(), "", fs::exists(file, ec) ? "not a regular file" : "no such file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "", std::string("cannot open: ") + std::strerror(errno));
+  std::array<char, 12> header{};
+  if (!in.read(header.data(), header.size())) throw InputError(file.string(), "byte 0", "too short for a GLB header");
+  if (std::memcmp(header.data(), "glTF", 4) != 0)
+    throw InputError(file.string(), "byte 0", "not a GLB (no 'glTF' magic; `boundlod lod IN -o OUT.glb` makes one)");
+  if (header[4] != 2 || header[5] != 0 || header[6] != 0 || header[7] != 0)
+    throw InputError(file.string(), "byte 4", "glTF version is not 2");
+}
+
+[[noreturn]] void run_view(const ViewArgs& args) {
+  const fs::path file = fs::absolute(args.file);
+  check_glb(file);
+  const fs::path web = find_web_dir();
+  if (!fs::is_directory(web / "node_modules" / "three"))
+    throw InputError((web / "node_modules" / "three").string(), "",
+                     "three.js is not installed (run scripts/setup, or `npm ci` in web/)");
+  StaticSite site;
+  site.directories["/"] = web / "viewer";
+  site.directories["/node_modules/"] = web / "node_modules";
+  site.files[kModelUrl] = file;
+  Listener listener;
+  try {
+    listener = listen_localhost(args.port);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string(e.what()) + " (choose another --port, or 0 for any free one)");
+  }
+  fmt::print("serving {} and the viewer from {}\nopen http://127.0.0.1:{}/?model={}\n(Ctrl-C stops)\n",
+             file.string(), (web / "viewer").string(), listener.port, kModelUrl);
+  std::fflush(stdout);  // a script reading the URL from a pipe needs it now, not at exit
+  serve_forever(listener, site);
+}
+
+}  // namespace
+
+void add_view_command(CLI::App& app, Context& ctx) {
+  auto* cmd = app.add_subcommand("view", "Serve the interactive LOD viewer for a GLB made by `boundlod lod`");
+  static ViewArgs args;
+  cmd->add_option("FILE", args.file, "GLB file (boundlod lod IN -o OUT.glb)")->required();
+  cmd->add_option("--port", args.port, "Port on 127.0.0.1 (0: any free port)")->capture_default_str();
+  cmd->callback([&ctx] {
+    ctx.exit_code = 0;
+    run_view(args);
+  });
+}
+
+}  // namespace boundlod::cli

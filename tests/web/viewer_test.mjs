@@ -1,0 +1,121 @@
+// The viewer end to end in a real browser: a generated three-part mesh → `boundlod lod` → GLB →
+// `boundlod view --port 0` → headless Debian chromium (WebGL on SwiftShader) driven through
+// playwright-core. Checks that the page loads and renders, that each part's level coarsens when
+// the camera moves away and comes back when it returns, that the P slider changes the levels,
+// the wireframe and circling modes, and that nothing is logged as an error.
+// Usage: node viewer_test.mjs --cli BOUNDLOD --web WEB_DIR
+import assert from "node:assert/strict";
+import path from "node:path";
+import test from "node:test";
+
+import { countForegroundPixels, launchChromium, parseArgs, runLod, startView, tempDir,
+         writeMultiPartObj } from "./harness.mjs";
+
+const args = parseArgs(process.argv.slice(2));
+const kBackground = [0x1e, 0x22, 0x28];  // main.js kBackground
+const kViewport = { width: 900, height: 600 };
+
+const dir = tempDir();
+const inputTriangles = writeMultiPartObj(path.join(dir, "scene.obj"));
+runLod(args.cli, path.join(dir, "scene.obj"), path.join(dir, "scene.glb"));
+const browser = await launchChromium(args.web);
+const server = await startView(args.cli, path.join(dir, "scene.glb"), { ...process.env, BOUNDLOD_WEB_DIR: args.web });
+const page = await browser.newPage({ viewport: kViewport });
+const problems = [];
+page.on("console", (m) => m.type() === "error" && problems.push(`console: ${m.text()}`));
+page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
+page.on("requestfailed", (r) => problems.push(`request failed: ${r.url()}`));
+page.on("response", (r) => r.status() >= 400 && problems.push(`HTTP ${r.status()}: ${r.url()}`));
+test.after(async () => {
+  await browser.close();
+  server.proc.kill();
+});
+
+// Screenshots of the 3D view only (the HUD beside it is never blank).
+let clip = null;
+const viewPixels = async () => countForegroundPixels(page, await page.screenshot({ clip }), kBackground);
+const state = (fn, ...a) => page.evaluate(({ fn, a }) => window.viewerState[fn](...a), { fn, a });
+
+test("the page loads the GLB: three parts, each with its LOD chain", async () => {
+  await page.goto(server.url);
+  await page.waitForFunction(() => window.viewerState?.ready || window.viewerState?.error, null, { timeout: 60000 });
+  assert.equal(await page.evaluate(() => window.viewerState.error), null);
+  clip = await page.locator("#view").boundingBox();
+  const s = await state("setAnimate", false);
+  assert.deepEqual(s.parts.map((p) => p.name).sort(), ["ball", "capsule", "torus"]);
+  for (const p of s.parts) {
+    assert.ok(p.triangles.length >= 3, `${p.name}: ${p.triangles.length} levels`);
+    for (let i = 1; i < p.triangles.length; ++i) assert.ok(p.triangles[i] < p.triangles[i - 1], p.name);
+  }
+  assert.equal(s.triangles.full, inputTriangles);
+  const gl = await page.evaluate(() => {
+    const c = document.createElement("canvas").getContext("webgl2");
+    const info = c?.getExtension("WEBGL_debug_renderer_info");
+    return info ? c.getParameter(info.UNMASKED_RENDERER_WEBGL) : "no WebGL 2";
+  });
+  console.log(`# WebGL renderer: ${gl}`);
+});
+
+test("renders: the view is not blank, solid and in wireframe", async () => {
+  const solid = await viewPixels();
+  assert.ok(solid.foreground > 0.05 * solid.total, `solid: ${solid.foreground} of ${solid.total} pixels drawn`);
+  await state("setWireframe", true);
+  const wire = await viewPixels();
+  await state("setWireframe", false);
+  assert.ok(wire.foreground > 0.01 * wire.total, `wireframe: ${wire.foreground} of ${wire.total} pixels drawn`);
+  assert.ok(wire.foreground < solid.foreground, "the wireframe leaves gaps between edges");
+});
+
+test("each part coarsens when the camera moves away and is back to its level when it returns", async () => {
+  const near = await state("frameAll");
+  const r = near.sceneRadius;
+  const far = await state("setCameraDistance", 300 * r);
+  const back = await state("setCameraDistance", near.distance);
+  for (let i = 0; i < near.levels.length; ++i)
+    assert.ok(far.levels[i] > near.levels[i], `part ${i}: level ${near.levels[i]} near, ${far.levels[i]} far`);
+  assert.deepEqual(back.levels, near.levels);
+  assert.ok(far.triangles.drawn < near.triangles.drawn);
+  const inside = await state("setCameraDistance", 0.05 * r);
+  assert.ok(inside.levels.some((l) => l === 0), "a part the eye is inside (or next to) draws its input");
+  console.log(`# levels near ${near.levels} (${near.triangles.drawn} tris), far ${far.levels} (${far.triangles.drawn})`);
+});
+
+test("the P slider changes the chosen levels", async () => {
+  const near = await state("frameAll");
+  await state("setCameraDistance", 4 * near.distance);
+  const strict = await state("setPixels", 0.5);
+  // Move the slider as a user does: the input event of the range control.
+  const loose = await page.evaluate(() => {
+    const slider = document.getElementById("pixels");
+    slider.value = "20";
+    slider.dispatchEvent(new Event("input"));
+    return window.viewerState.setAnimate(false);
+  });
+  assert.equal(loose.pixels, 20);
+  assert.equal(await page.textContent("#pixels-value"), "20");
+  for (let i = 0; i < strict.levels.length; ++i) assert.ok(loose.levels[i] >= strict.levels[i]);
+  assert.ok(loose.levels.some((l, i) => l > strict.levels[i]), `${strict.levels} at 0.5 px, ${loose.levels} at 20 px`);
+  await state("setPixels", 1);
+});
+
+test("circling instances: eight copies, each switching on its own", async () => {
+  const s = await state("setCircling", true, 8);
+  assert.equal(s.instances, 8);
+  assert.equal(s.triangles.full, 8 * inputTriangles);
+  assert.ok(s.triangles.drawn < s.triangles.full);
+  const px = await viewPixels();
+  assert.ok(px.foreground > 0.01 * px.total, `${px.foreground} of ${px.total} pixels drawn`);
+  await state("setCircling", false);
+});
+
+test("the HUD shows the numbers and the plot", async () => {
+  await state("frameAll");
+  assert.match(await page.textContent("#tri-full"), new RegExp(inputTriangles.toLocaleString("en-US")));
+  assert.ok((await page.locator("#plot circle").count()) >= 3);
+  assert.equal(await page.locator("#plot circle.current").count(), 1);
+  assert.equal(await page.locator("#parts tr").count(), 4);
+});
+
+test("nothing was logged as an error", () => {
+  assert.deepEqual(problems, []);
+});
