@@ -8,9 +8,9 @@ import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
 import { selectLevel } from "./lod_select.js";
 
 // One colour per level for the wireframe mode (the paper's lion: each part coloured by the level
-// it is drawing). Level 0 white; then a spectrum from green (fine) to red (coarse).
-export const kLevelColours = ["#ffffff", "#4caf50", "#8bc34a", "#cddc39", "#ffeb3b", "#ffc107", "#ff9800",
-                              "#ff5722", "#f44336", "#e91e63", "#9c27b0", "#673ab7"];
+// it is drawing). Level 0 (the input) white, then hues far enough apart to tell neighbours apart.
+export const kLevelColours = ["#ffffff", "#4fc3f7", "#81c784", "#fff176", "#ffb74d", "#e57373", "#ba68c8",
+                              "#f06292", "#a1887f", "#4db6ac", "#7986cb", "#dce775"];
 export const levelColour = (i) => kLevelColours[Math.min(i, kLevelColours.length - 1)];
 
 function triangleCount(object) {

@@ -16,8 +16,8 @@ const kBackground = 0x1e2228;
 const kLapSeconds = 20;          // one turn of the circling instances
 const kHudIntervalMs = 250;      // the HUD's text and plot are redrawn 4 times a second
 
-const settings = { pixels: 1, wireframe: false, circling: false, count: 8, animate: true };
-const stats = { drawn: 0, full: 0, inView: 0, fps: 0 };
+const settings = { pixels: 1, wireframe: false, circling: false, count: 8, animate: true, lodOff: false };
+const stats = { drawn: 0, full: 0, inView: 0, fps: 0, frames: 0 };
 let parts = [], sphere = null, instances = [], time = 0, lastNow = null, lastHud = -Infinity;
 const frameTimes = [];
 
@@ -108,12 +108,14 @@ function tick(now) {
   frustum.setFromProjectionMatrix(frustumMatrix.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse));
   stats.drawn = stats.inView = 0;
   for (const inst of instances) {
-    const c = updateInstance(inst, camera, frustum, height, settings.pixels);
+    // LOD off: P = 0 px, which only the input meets (for the speed-up's reference frame rate).
+    const c = updateInstance(inst, camera, frustum, height, settings.lodOff ? 0 : settings.pixels);
     stats.drawn += c.triangles;
     stats.inView += c.inView;
   }
   stats.full = instances.length * parts.reduce((s, p) => s + p.levels[0].triangles, 0);
   renderer.render(scene, camera);
+  ++stats.frames;
   frameTimes.push(now);
   while (frameTimes.length > 2 && now - frameTimes[0] > 1000) frameTimes.shift();
   const span = frameTimes[frameTimes.length - 1] - frameTimes[0];
@@ -151,6 +153,7 @@ function snapshot() {
     ready: true,
     model: modelUrl,
     pixels: settings.pixels,
+    lodOff: settings.lodOff,
     wireframe: settings.wireframe,
     circling: settings.circling,
     instances: instances.length,
@@ -158,6 +161,8 @@ function snapshot() {
     sceneRadius: sphere.radius,
     heightPixels: renderer.getDrawingBufferSize(heightScratch).y,
     fps: stats.fps,
+    frames: stats.frames,
+    now: performance.now(),
     triangles: { drawn: stats.drawn, full: stats.full, inView: stats.inView },
     levels: instances[0].switches.map((s) => s.current),
     allLevels: instances.map((inst) => inst.switches.map((s) => s.current)),
@@ -200,6 +205,7 @@ function wireControls() {
   $("pixels").addEventListener("input", (e) => setPixels(e.target.value));
   $("wireframe").addEventListener("change", (e) => setWireframeMode(e.target.checked));
   $("circling").addEventListener("change", (e) => setCircling(e.target.checked));
+  $("lod-off").addEventListener("change", (e) => (settings.lodOff = e.target.checked));
   $("instances").addEventListener("input", (e) => settings.circling && setCircling(true, Number(e.target.value)));
   $("plot-part").innerHTML = parts.map((p, i) => `<option value="${i}">${p.name}</option>`).join("");
   window.addEventListener("resize", resize);
@@ -215,6 +221,7 @@ function exposeTestHook() {
     setWireframe: (on) => (setWireframeMode(on), applyAndRender()),
     setCircling: (on, n) => (setCircling(on, n), applyAndRender()),
     setAnimate: (on) => ((settings.animate = Boolean(on)), applyAndRender()),
+    setLodOff: (on) => ((settings.lodOff = $("lod-off").checked = Boolean(on)), applyAndRender()),
     frameAll: () => (frameAll(), applyAndRender()),
   };
 }
