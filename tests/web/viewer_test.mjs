@@ -2,7 +2,8 @@
 // `boundlod view --port 0` → headless Debian chromium (WebGL on SwiftShader) driven through
 // playwright-core. Checks that the page loads and renders, that each part's level coarsens when
 // the camera moves away and comes back when it returns, that the P slider changes the levels,
-// the wireframe and circling modes, and that nothing is logged as an error.
+// the orbit controls (mouse drag and wheel), the wireframe and circling modes, and that nothing
+// is logged as an error.
 // Usage: node viewer_test.mjs --cli BOUNDLOD --web WEB_DIR
 import assert from "node:assert/strict";
 import path from "node:path";
@@ -96,6 +97,23 @@ test("the P slider changes the chosen levels", async () => {
   for (let i = 0; i < strict.levels.length; ++i) assert.ok(loose.levels[i] >= strict.levels[i]);
   assert.ok(loose.levels.some((l, i) => l > strict.levels[i]), `${strict.levels} at 0.5 px, ${loose.levels} at 20 px`);
   await state("setPixels", 1);
+});
+
+test("orbit controls: dragging turns the camera, the wheel zooms out and the levels coarsen", async () => {
+  const start = await state("frameAll");
+  const centre = { x: clip.x + clip.width / 2, y: clip.y + clip.height / 2 };
+  await page.mouse.move(centre.x, centre.y);
+  await page.mouse.down();
+  await page.mouse.move(centre.x + 150, centre.y + 40, { steps: 5 });
+  await page.mouse.up();
+  const turned = await state("setAnimate", false);
+  assert.ok(Math.abs(turned.distance - start.distance) < 1e-6 * start.distance, "a drag keeps the distance");
+  assert.ok(Math.hypot(...turned.camera.map((c, i) => c - start.camera[i])) > 0.1 * start.distance, "a drag turns");
+  for (let i = 0; i < 20; ++i) await page.mouse.wheel(0, 200);
+  await page.waitForFunction((d) => window.viewerState.snapshot().distance > 3 * d, start.distance);
+  const zoomed = await state("setAnimate", false);
+  assert.ok(zoomed.levels.every((l, i) => l >= start.levels[i]) && zoomed.levels.some((l, i) => l > start.levels[i]),
+            `${start.levels} → ${zoomed.levels} at ${zoomed.distance / start.distance}× the distance`);
 });
 
 test("circling instances: eight copies, each switching on its own", async () => {

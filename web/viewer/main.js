@@ -158,6 +158,7 @@ function snapshot() {
     circling: settings.circling,
     instances: instances.length,
     distance: camera.position.distanceTo(controls.target),
+    camera: camera.position.toArray(),
     sceneRadius: sphere.radius,
     heightPixels: renderer.getDrawingBufferSize(heightScratch).y,
     fps: stats.fps,
