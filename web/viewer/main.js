@@ -127,6 +127,8 @@ function tick(now) {
 }
 
 const num = (v) => Math.round(v).toLocaleString("en-US");
+// Part names come from the file: never markup.
+const text = (s) => String(s).replace(/[&<>"']/g, (c) => `&#${c.charCodeAt(0)};`);
 
 function updateHud(height) {
   $("tri-drawn").textContent = `${num(stats.drawn)} (${((100 * stats.drawn) / stats.full).toFixed(1)}%)`;
@@ -136,7 +138,7 @@ function updateHud(height) {
   const rows = parts.slice(0, 24).map((p, i) => {
     const levels = instances.map((inst) => inst.switches[i].current);
     const tags = levels.map((l) => `<span class="swatch" style="background:${levelColour(l)}"></span>${l}`).join(" ");
-    return `<tr><td>${p.name}</td><td>${tags}</td><td class="num">${num(p.levels[levels[0]].triangles)}</td></tr>`;
+    return `<tr><td>${text(p.name)}</td><td>${tags}</td><td class="num">${num(p.levels[levels[0]].triangles)}</td></tr>`;
   });
   if (parts.length > 24) rows.push(`<tr><td colspan="3">… ${parts.length - 24} more parts</td></tr>`);
   $("parts").innerHTML = `<tr><td>part</td><td>level${instances.length > 1 ? "s" : ""}</td><td class="num">tris</td></tr>` +
@@ -208,7 +210,7 @@ function wireControls() {
   $("circling").addEventListener("change", (e) => setCircling(e.target.checked));
   $("lod-off").addEventListener("change", (e) => (settings.lodOff = e.target.checked));
   $("instances").addEventListener("input", (e) => settings.circling && setCircling(true, Number(e.target.value)));
-  $("plot-part").innerHTML = parts.map((p, i) => `<option value="${i}">${p.name}</option>`).join("");
+  $("plot-part").innerHTML = parts.map((p, i) => `<option value="${i}">${text(p.name)}</option>`).join("");
   window.addEventListener("resize", resize);
 }
 
