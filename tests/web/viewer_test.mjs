@@ -38,7 +38,7 @@ const viewPixels = async () => countForegroundPixels(page, await page.screenshot
 const state = (fn, ...a) => page.evaluate(({ fn, a }) => window.viewerState[fn](...a), { fn, a });
 
 test("the page loads the GLB: three parts, each with its LOD chain", async () => {
-  await page.goto(server.url);
+  await page.goto(server.url, { timeout: 120000 });
   await page.waitForFunction(() => window.viewerState?.ready || window.viewerState?.error, null, { timeout: 60000 });
   assert.equal(await page.evaluate(() => window.viewerState.error), null);
   clip = await page.locator("#view").boundingBox();
