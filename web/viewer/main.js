@@ -137,7 +137,10 @@ function updateHud(height) {
   $("fps").textContent = stats.fps.toFixed(1);
   const rows = parts.slice(0, 24).map((p, i) => {
     const levels = instances.map((inst) => inst.switches[i].current);
-    const tags = levels.map((l) => `<span class="swatch" style="background:${levelColour(l)}"></span>${l}`).join(" ");
+    // One copy: a swatch and the level; several: one digit per copy in its level's colour.
+    const tags = levels.length === 1
+      ? `<span class="swatch" style="background:${levelColour(levels[0])}"></span>${levels[0]}`
+      : levels.map((l) => `<b style="color:${levelColour(l)}">${l}</b>`).join(" ");
     return `<tr><td>${text(p.name)}</td><td>${tags}</td><td class="num">${num(p.levels[levels[0]].triangles)}</td></tr>`;
   });
   if (parts.length > 24) rows.push(`<tr><td colspan="3">… ${parts.length - 24} more parts</td></tr>`);
