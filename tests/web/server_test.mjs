@@ -23,7 +23,10 @@ body.writeUInt32LE(64, 8);
 fs.writeFileSync(glb, body);
 const env = { ...process.env, BOUNDLOD_WEB_DIR: args.web };
 const server = await startView(args.cli, glb, env);
-test.after(() => server.proc.kill());
+test.after(() => {
+  server.proc.kill();
+  fs.rmSync(dir, { recursive: true, force: true });
+});
 
 // One raw HTTP exchange: the status, headers and body as received.
 function raw(request, host = "127.0.0.1") {

@@ -6,6 +6,7 @@
 // is logged as an error.
 // Usage: node viewer_test.mjs --cli BOUNDLOD --web WEB_DIR
 import assert from "node:assert/strict";
+import fs from "node:fs";
 import path from "node:path";
 import test from "node:test";
 
@@ -30,6 +31,7 @@ page.on("response", (r) => r.status() >= 400 && problems.push(`HTTP ${r.status()
 test.after(async () => {
   await browser.close();
   server.proc.kill();
+  fs.rmSync(dir, { recursive: true, force: true });
 });
 
 // Screenshots of the 3D view only (the HUD beside it is never blank).
