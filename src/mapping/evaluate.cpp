@@ -111,6 +111,16 @@ Reject prepare(const MeshView& mesh, uint32_t h, Local& L, bool& used_lp) {
   return Reject::None;
 }
 
+// Lemma A.4 for the (positively oriented) fans of a and b: closed fans wind once around their
+// vertex, open ones (at a border) sweep certainly less than 2π.
+bool fans_once(const Local& L) {
+  auto once = [&](const std::vector<int>& fan, int center, bool border) {
+    return border ? fan_ok(fan_angle_sum(L.nb.old_tris, fan, center, L.q.data()), false)
+                  : fan_winding(L.nb.old_tris, fan, center, L.q.data()) == 1;
+  };
+  return once(L.nb.fan_a, 0, L.a_border) && once(L.nb.fan_b, 1, L.b_border);
+}
+
 // Projects the neighbourhood with the frame's origin at `origin_local` (a pinned g then sits at
 // exactly (0, 0) and lifts back to exactly its vertex) and checks the old projection (§4.1, §4.3).
 Reject project_old(Local& L, int origin_local) {
@@ -126,9 +136,7 @@ Reject project_old(Local& L, int origin_local) {
   // Lemma A.3 decided exactly on the projected points: every old triangle positively oriented.
   if (!all_positive(L.nb.old_tris, L.q.data())) return Reject::FoldedProjection;
   // Lemma A.4: the fans of a and b cover their angle space once (open fans at a border).
-  if (!fan_ok(fan_angle_sum(L.nb.old_tris, L.nb.fan_a, 0, L.q.data()), !L.a_border) ||
-      !fan_ok(fan_angle_sum(L.nb.old_tris, L.nb.fan_b, 1, L.q.data()), !L.b_border))
-    return Reject::NotOneToOne;
+  if (!fans_once(L)) return Reject::NotOneToOne;
   return Reject::None;
 }
 
@@ -147,8 +155,7 @@ bool slide_along_border(Local& L, const BorderPlan& plan) {
   const double s = l0 / (l0 + l1);
   L.q[mid] = L.q[from] + s * (L.q[to] - L.q[from]);
   if (!all_positive(L.nb.old_tris, L.q.data())) return false;
-  return fan_ok(fan_angle_sum(L.nb.old_tris, L.nb.fan_a, 0, L.q.data()), !L.a_border) &&
-         fan_ok(fan_angle_sum(L.nb.old_tris, L.nb.fan_b, 1, L.q.data()), !L.b_border);
+  return fans_once(L);
 }
 
 // §6: g's texture coordinates are those of the old surface point it maps to — the old triangle

@@ -35,6 +35,20 @@ double fan_angle_sum(const std::vector<std::array<int, 3>>& tris, const std::vec
   return sum;
 }
 
+namespace {
+bool upward_across(Vec2 c, Vec2 x, Vec2 y) { return x.y < c.y && c.y <= y.y; }
+}  // namespace
+
+int fan_winding(const std::vector<std::array<int, 3>>& tris, const std::vector<int>& fan, int center, const Vec2* q) {
+  int k = 0;
+  for (int f : fan) {
+    const auto& t = tris[f];
+    const int r = t[0] == center ? 0 : (t[1] == center ? 1 : 2);
+    k += upward_across(q[center], q[t[(r + 1) % 3]], q[t[(r + 2) % 3]]);
+  }
+  return k;
+}
+
 bool covers_once(double angle_sum) {
   // Positive orientation makes every angle lie in (0, π) and the sum an exact multiple 2πk of
   // the full turn; atan2's error (a few ulps per triangle) cannot bridge the gap to 3π.
@@ -49,6 +63,7 @@ bool fan_ok(double angle_sum, bool closed) {
 
 bool new_fan_valid(Vec2 p, const Vec2* ring_q, int m, bool closed) {
   double sum = 0;
+  int winding = 0;  // closed: see fan_winding
   const int n = closed ? m : m - 1;
   if (n < 1) return false;
   for (int j = 0; j < n; ++j) {
@@ -57,10 +72,14 @@ bool new_fan_valid(Vec2 p, const Vec2* ring_q, int m, bool closed) {
     // kernel" (§4.2.1): p is to the left of every polygon edge.
     if (geom::orient2d(p, w0, w1) != geom::Sign::Positive) return false;
     if (smallest_angle_sine(p, w0, w1) < kMinProjectedSine) return false;
-    Vec2 x = w0 - p, y = w1 - p;
-    sum += std::atan2(cross(x, y), dot(x, y));
+    if (closed) {
+      winding += upward_across(p, w0, w1);
+    } else {
+      Vec2 x = w0 - p, y = w1 - p;
+      sum += std::atan2(cross(x, y), dot(x, y));
+    }
   }
-  return fan_ok(sum, closed);
+  return closed ? winding == 1 : fan_ok(sum, false);
 }
 
 }  // namespace boundlod

@@ -25,6 +25,13 @@ double smallest_angle_sine(Vec2 a, Vec2 b, Vec2 c);
 double fan_angle_sum(const std::vector<std::array<int, 3>>& tris, const std::vector<int>& fan, int center,
                      const Vec2* q);
 
+// How many times a fan of positively oriented triangles (center, x_j, y_j) winds around center:
+// the edges x_j → y_j cross the ray from center towards +x only upwards (positive orientation
+// puts every upward edge right of center, every downward one left of it), so counting the
+// upward crossings with the half-open rule x_j.y < center.y ≤ y_j.y gives the winding number k
+// of Lemma A.4 exactly: no trigonometry, no rounding.
+int fan_winding(const std::vector<std::array<int, 3>>& tris, const std::vector<int>& fan, int center, const Vec2* q);
+
 // True iff the sum is 2π (covers once) rather than a multiple 2πk, k ≥ 2.
 bool covers_once(double angle_sum);
 

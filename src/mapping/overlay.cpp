@@ -110,16 +110,13 @@ bool add_generated_vertex(const OverlayInput& in, std::vector<CellPoint>& out) {
 // Ring vertex i: both surfaces pass through it (D = 0), but boxes still propagate there.
 void add_ring_vertices(const OverlayInput& in, std::vector<CellPoint>& out) {
   const int m = in.nb->ring_size();
-  for (int i = 0; i < m; ++i) {
-    const int local = 2 + i;
-    uint64_t old_mask = 0;
-    for (int k = 0; k < static_cast<int>(in.nb->old_tris.size()); ++k) {
-      const auto& t = in.nb->old_tris[k];
-      if (t[0] == local || t[1] == local || t[2] == local) old_mask |= bit(k);
-    }
-    const uint64_t new_mask = new_tris_at_ring(*in.nb, i);
-    out.push_back({in.local_q[local], {0, 0, 0}, 0.0, old_mask, new_mask});
-  }
+  thread_local std::vector<uint64_t> old_masks;  // per ring vertex: the old triangles at it
+  old_masks.assign(m, 0);
+  for (int k = 0; k < static_cast<int>(in.nb->old_tris.size()); ++k)
+    for (int v : in.nb->old_tris[k])
+      if (v >= 2) old_masks[v - 2] |= bit(k);
+  for (int i = 0; i < m; ++i)
+    out.push_back({in.local_q[2 + i], {0, 0, 0}, 0.0, old_masks[i], new_tris_at_ring(*in.nb, i)});
 }
 
 // Interval [lo, hi] ⊂ [0, 1] that certainly contains the parameter s of the crossing of segment
@@ -167,14 +164,22 @@ struct OldEdge {
 
 void collect_old_edges(const EdgeNeighborhood& nb, std::vector<OldEdge>& edges) {
   edges.clear();
+  // index[x0][x1]: the edge (x0, x1) in `edges`, x0 ∈ {a, b}; −1 when not seen yet.
+  thread_local std::vector<int> index;
+  const int nv = 2 + nb.ring_size();
+  index.assign(2 * nv, -1);
   for (int k = 0; k < static_cast<int>(nb.old_tris.size()); ++k) {
     const auto& t = nb.old_tris[k];
     for (int e = 0; e < 3; ++e) {
       int x0 = std::min(t[e], t[(e + 1) % 3]), x1 = std::max(t[e], t[(e + 1) % 3]);
       if (x0 > 1) continue;  // a ring edge: on the polygon boundary
-      auto it = std::find_if(edges.begin(), edges.end(), [&](const OldEdge& o) { return o.x0 == x0 && o.x1 == x1; });
-      if (it == edges.end()) edges.push_back({x0, x1, bit(k)});
-      else it->tris |= bit(k);
+      int& slot = index[x0 * nv + x1];
+      if (slot < 0) {
+        slot = static_cast<int>(edges.size());
+        edges.push_back({x0, x1, bit(k)});
+      } else {
+        edges[slot].tris |= bit(k);
+      }
     }
   }
 }

@@ -356,6 +356,48 @@ TEST(OneToOne, TwiceCoveredFanOfFigureA5IsRejected) {
   EXPECT_TRUE(new_fan_valid({0, 0}, pentagon.data(), 5));
 }
 
+// The winding count of a fan (half-open ray crossings) against the sum of its angles (atan2), on
+// random positively oriented fans that wind 1, 2 or 3 times, some with vertices exactly on the ray.
+TEST(OneToOne, FanWindingMatchesAngleSumOnRandomFans) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u01(0, 1);
+  int checked = 0, once = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int k = 1 + trial % 3, m = 3 * k + static_cast<int>(u01(rng) * 6);
+    const Vec2 c{u01(rng) - 0.5, u01(rng) - 0.5};
+    // m angle steps in (0, π), summing to 2πk: random weights, rejected if a step reaches π.
+    std::vector<double> w(m);
+    double total = 0;
+    for (double& x : w) total += (x = 0.05 + u01(rng));
+    std::vector<Vec2> q{c};
+    double ang = trial % 7 == 0 ? 0 : u01(rng) * 6.3;  // every 7th fan starts on the ray
+    bool ok = true;
+    for (int j = 0; j < m; ++j) {
+      const double r = 0.1 + u01(rng);
+      q.push_back({c.x + r * std::cos(ang), c.y + r * std::sin(ang)});
+      if (trial % 7 == 0 && j == 0) q.back().y = c.y;
+      const double step = 2 * std::numbers::pi * k * w[j] / total;
+      ok = ok && step < 0.95 * std::numbers::pi;
+      ang += step;
+    }
+    std::vector<std::array<int, 3>> tris;
+    std::vector<int> fan;
+    for (int j = 0; j < m; ++j) tris.push_back({0, 1 + j, 1 + (j + 1) % m}), fan.push_back(j);
+    if (!ok || !all_positive(tris, q.data())) continue;
+    const double sum = fan_angle_sum(tris, fan, 0, q.data());
+    ASSERT_EQ(fan_winding(tris, fan, 0, q.data()), static_cast<int>(std::lround(sum / (2 * std::numbers::pi))));
+    ASSERT_EQ(fan_winding(tris, fan, 0, q.data()), k);
+    ASSERT_EQ(new_fan_valid(c, q.data() + 1, m), k == 1 && [&] {
+      for (int j = 0; j < m; ++j)
+        if (smallest_angle_sine(c, q[1 + j], q[1 + (j + 1) % m]) < 1e-6) return false;
+      return true;
+    }());
+    ++checked, once += k == 1;
+  }
+  std::printf("%d fans checked, %d winding once\n", checked, once);
+  EXPECT_GT(checked, 10000);
+}
+
 TEST(OneToOne, NearDegenerateFanIsNeverAccepted) {
   // p exactly on the line through two ring vertices: orientation zero → uncertain → rejected.
   std::vector<Vec2> square = {{1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
