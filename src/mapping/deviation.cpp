@@ -70,9 +70,21 @@ double BoxConstraints::bound_at(Vec3 d, double t, double slack) const {
 
 double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, const std::vector<Box>& old_boxes,
                        int new_count, double slack, std::vector<Box>& new_boxes) {
-  BoxConstraints c;
-  c.build(points, old_boxes, new_count);
-  return c.boxes_at(d, t, slack, new_boxes);
+  // BoxConstraints::build + boxes_at in one pass, for a single height.
+  new_boxes.assign(new_count, Box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
+  for (const CellPoint& p : points) {
+    const Vec3 offset = -(p.base + (p.slope * t) * d);
+    Box moved{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};  // the old boxes here, moved by −D
+    for (uint64_t om = p.old_mask; om; om &= om - 1) grow_to_contain(moved, old_boxes[__builtin_ctzll(om)], offset);
+    for (uint64_t nm = p.new_mask; nm; nm &= nm - 1) grow_to_contain(new_boxes[__builtin_ctzll(nm)], moved, Vec3{0, 0, 0});
+  }
+  double worst = 0;
+  for (Box& b : new_boxes) {
+    b.lo = b.lo - Vec3{slack, slack, slack};
+    b.hi = b.hi + Vec3{slack, slack, slack};
+    worst = std::max(worst, farthest_corner(b));
+  }
+  return worst;
 }
 
 double minimise_box_bound(const BoxConstraints& c, Vec3 d, double t0, double t_ground, double slack) {

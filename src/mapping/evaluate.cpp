@@ -185,9 +185,9 @@ bool evaluate_position(const Local& L, Vec2 p, const BorderPlan& plan, const Col
     t = minimise_incremental(points, d);
     if (!std::isfinite(t)) return false;
   }
-  thread_local BoxConstraints boxes;
-  boxes.build(points, L.old_boxes, L.nb.new_count());
   if (plan.fixed < 0 && options.height == HeightRule::MinBoxBound) {
+    thread_local BoxConstraints boxes;
+    boxes.build(points, L.old_boxes, L.nb.new_count());
     // The point "g in an old triangle" has slope 1: D_g(t) = base + t·d, so g touches the old
     // surface at t = −base·d.
     double t_ground = t;
@@ -195,11 +195,10 @@ bool evaluate_position(const Local& L, Vec2 p, const BorderPlan& plan, const Col
       if (cp.generated) t_ground = -dot(cp.base, d);
     t = minimise_box_bound(boxes, d, t, t_ground, L.slack);
   }
-  if (options.cost_only) {
-    out.bound = boxes.bound_at(d, t, L.slack);
-    return std::isfinite(out.bound);
-  }
-  out.bound = boxes.boxes_at(d, t, L.slack, out.new_boxes);
+  thread_local std::vector<Box> scratch;
+  std::vector<Box>& new_boxes = options.cost_only ? scratch : out.new_boxes;
+  out.bound = propagate_boxes(points, d, t, L.old_boxes, L.nb.new_count(), L.slack, new_boxes);
+  if (options.cost_only) return std::isfinite(out.bound);
   out.incremental = incremental_deviation(points, d, t);
   out.position = plan.fixed >= 0 ? L.pos[plan.fixed] : lift(L.frame, p, t);
   out.planar = p;
