@@ -7,9 +7,9 @@
 namespace boundlod {
 
 double minimise_incremental(const std::vector<CellPoint>& points, Vec3 d) {
-  std::vector<double> m, b;
-  m.reserve(points.size());
-  b.reserve(points.size());
+  thread_local std::vector<double> m, b;  // reused: this runs once per evaluated position
+  m.clear();
+  b.clear();
   for (const CellPoint& p : points) {
     // Ring vertices (no deviation) and the rounding copies of a crossing add nothing to the
     // height search; the boxes still see every point.

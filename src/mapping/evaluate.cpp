@@ -1,6 +1,7 @@
 #include "mapping/evaluate.h"
 
 #include <cmath>
+#include <span>
 
 #include "mapping/deviation.h"
 #include "mapping/neighborhood.h"
@@ -226,10 +227,8 @@ void evaluate_border(Local& L, bool border_edge, const CollapseOptions& options,
                      bool& any) {
   thread_local std::vector<CellPoint> points;
   CollapseEvaluation trial;
-  std::vector<BorderPlan> plans;
-  if (border_edge) plans = {{0, 1}, {1, 0}};
-  else plans = {{L.a_border ? 0 : 1, -1}};
-  for (const BorderPlan& plan : plans) {
+  const BorderPlan both[2] = {{0, 1}, {1, 0}}, one[1] = {{L.a_border ? 0 : 1, -1}};
+  for (const BorderPlan& plan : border_edge ? std::span<const BorderPlan>(both) : std::span<const BorderPlan>(one)) {
     if (project_old(L, plan.fixed) != Reject::None) continue;
     if (plan.moved >= 0 && !slide_along_border(L, plan)) continue;
     const Vec2 p = L.q[plan.fixed];
@@ -266,7 +265,7 @@ CollapseEvaluation evaluate_collapse(const MeshView& mesh, uint32_t h, const Col
   if (L.a_border || L.b_border) {
     evaluate_border(L, c.is_border_edge(h), options, result, any);
     if (!any) result.reason = Reject::EmptyKernel;
-    else result.new_tri_ids = L.nb.new_tri_ids;
+    else if (!options.cost_only) result.new_tri_ids = L.nb.new_tri_ids;
     return result;
   }
   if ((result.reason = project_old(L, 0)) != Reject::None) return result;
@@ -289,7 +288,7 @@ CollapseEvaluation evaluate_collapse(const MeshView& mesh, uint32_t h, const Col
     result.reason = Reject::Uncertain;
     return result;
   }
-  result.new_tri_ids = L.nb.new_tri_ids;
+  if (!options.cost_only) result.new_tri_ids = L.nb.new_tri_ids;
   result.direction = L.frame.d;
   result.origin = L.frame.origin;
   return result;

@@ -66,7 +66,7 @@ struct CollapseEvaluation {
   Vec2 uv;                            // §6: g's texture coordinates through the mapping (if uvs)
   double incremental = 0;             // max deviation between the old and new neighbourhoods
   double bound = 0;                   // largest box bound among the new triangles
-  std::vector<uint32_t> new_tri_ids;  // the triangles that survive, in the neighbourhood's order
+  std::vector<uint32_t> new_tri_ids;  // the triangles that survive, in the neighbourhood's order (not with cost_only)
   std::vector<Box> new_boxes;         // their boxes after the collapse
   // Which fast paths were taken (for the benchmark's mix).
   bool used_lp_direction = false;
