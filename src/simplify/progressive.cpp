@@ -19,7 +19,8 @@ size_t steps_for_triangles(const ProgressiveMesh& pm, uint32_t triangles) {
 }
 
 double bound_after(const ProgressiveMesh& pm, size_t steps) {
-  return steps == 0 ? 0.0 : pm.collapses[std::min(steps, pm.collapses.size()) - 1].bound;
+  steps = std::min(steps, pm.collapses.size());  // past the end: the last mesh's bound
+  return steps == 0 ? 0.0 : pm.collapses[steps - 1].bound;
 }
 
 Mesh extract_steps(const ProgressiveMesh& pm, size_t steps) {
