@@ -7,6 +7,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+
 #include "mapping/evaluate.h"
 #include "mesh/connectivity.h"
 #include "mesh/split.h"
@@ -53,6 +56,7 @@ class Simplifier {
  private:
   MeshView view() const { return {&conn_, &positions_, &boxes_, &locked_, uvs_.empty() ? nullptr : &uvs_}; }
   uint32_t canonical(uint32_t h) const { return conn_.twin[h] != kNone && conn_.twin[h] < h ? conn_.twin[h] : h; }
+  void evaluate_all();
   void evaluate_and_push(uint32_t h);
   void collapse(const CollapseEvaluation& ev, SimplifyResult& result);
   void touch_around(uint32_t v);
@@ -94,6 +98,27 @@ void Simplifier::lock_uv_seams(const Mesh& mesh) {
         locked_[v] = 1;
       }
     }
+}
+
+// Every edge once, before the first collapse: independent evaluations of one unchanging mesh, so
+// they run in parallel (a quarter of all evaluations of a full run); the queue is then filled in
+// edge order, so the result does not depend on the number of threads.
+void Simplifier::evaluate_all() {
+  const auto n = static_cast<uint32_t>(conn_.twin.size());
+  const MeshView v = view();
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, n, 512), [&](const tbb::blocked_range<uint32_t>& r) {
+    for (uint32_t h = r.begin(); h < r.end(); ++h) {
+      if (canonical(h) != h) continue;
+      CollapseEvaluation ev = evaluate_collapse(v, h, eval_options_);
+      cost_[h] = ev.ok() ? ev.bound : std::numeric_limits<double>::infinity();
+    }
+  });
+  for (uint32_t h = 0; h < n; ++h) {
+    if (canonical(h) != h) continue;
+    ++version_[h];
+    ++evaluations_;
+    queue_.push({cost_[h], h, version_[h]});
+  }
 }
 
 void Simplifier::evaluate_and_push(uint32_t h) {
@@ -168,8 +193,7 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
   SimplifyResult result;
   result.pm.base = mesh;
   result.pm.triangles_after.push_back(conn_.alive_triangles);
-  for (uint32_t h = 0; h < conn_.twin.size(); ++h)
-    if (canonical(h) == h) evaluate_and_push(h);
+  evaluate_all();
   result.stop = StopReason::NothingCollapsible;
   while (!queue_.empty()) {
     if (conn_.alive_triangles <= options_.target_triangles) {
