@@ -175,6 +175,7 @@ void report(const Fresh& f, const Config& cfg, const Run& r, int repeat, const s
 
 void bench_model(const Fresh& f, int repeat) {
   const Config configs[] = {
+      {"simplifier queue (MinIncremental, cost only)", CollapseOptions{.height = HeightRule::MinIncremental, .cost_only = true}},
       {"default (MinBoxBound height)", CollapseOptions{}},
       {"height = MinIncremental (paper §5.2)", CollapseOptions{.height = HeightRule::MinIncremental}},
       {"try_all_candidates = true", CollapseOptions{.try_all_candidates = true}},
