@@ -29,19 +29,37 @@ struct SimplifyOptions {
   Strategy strategy = Strategy::Lazy;
   bool paper_height = false;  // §5.2's height rule (min incremental deviation) instead of min bound
   bool heavy_checks = false;  // validate the connectivity around every collapse (tests)
-  // §6: carry texture coordinates through the mapping. Vertices on a UV seam are then locked
-  // (seams are not yet simplified as shared borders), which limits how far a textured mesh can
-  // go; without it the UVs are dropped and the geometry simplifies freely.
+  // §6: carry per-corner attributes through the mapping. Edges where they differ between the two
+  // triangles (UV seams, normal creases, colour boundaries) are simplified as shared borders, so
+  // the LOD's positions stay welded across them while its attributes stay split. Without them the
+  // attributes are dropped and the geometry simplifies freely.
   bool keep_uvs = false;
+  bool keep_normals = false;
+  bool keep_colors = false;
+  // The first step's behaviour, kept as a baseline for comparisons: every seam vertex locked.
+  bool lock_seams = false;
+  // With UVs: never let the texture bound (SimplifyResult::texture_bound) exceed this.
+  double max_texture_error = std::numeric_limits<double>::infinity();
 };
 
 // One edge collapse: `removed` merges into `kept`, which moves to `position`. `bound` is the
-// guaranteed bound of the whole mesh after this collapse (the maximum of all bounds so far).
+// guaranteed bound of the whole mesh after this collapse (the maximum of all bounds so far), and
+// `texture_bound` likewise for the texture deviation (0 without UVs).
 struct CollapseRecord {
   uint32_t kept, removed;
   Vec3 position;
   double bound;
-  Vec2 uv;  // §6: the kept vertex's new texture coordinates, when the mesh has UVs
+  double texture_bound = 0;
+};
+
+// §6: after a collapse, the new attribute values of one corner at the kept vertex. `corner` is
+// 3·t + k for corner k of base triangle t (collapses keep triangle slots and corner order);
+// channels the base mesh lacks are zero.
+struct CornerUpdate {
+  uint32_t corner;
+  Vec2 uv;
+  Vec3 normal;
+  Vec4 color;
 };
 
 struct ProgressiveMesh {
@@ -51,6 +69,10 @@ struct ProgressiveMesh {
   std::vector<CollapseRecord> collapses;  // in order
   // Triangles after the first k collapses: base.triangles.size() − (triangles removed so far).
   std::vector<uint32_t> triangles_after;  // triangles_after[k] for k = 0 … collapses.size()
+  // §6, when base carries attributes: collapse k updates corner_updates[corner_begin[k] …
+  // corner_begin[k + 1]) (corner_begin has collapses.size() + 1 entries; empty without attributes).
+  std::vector<uint32_t> corner_begin;
+  std::vector<CornerUpdate> corner_updates;
 };
 
 enum class StopReason { TargetTriangles, ErrorLimit, NothingCollapsible };
@@ -60,6 +82,9 @@ struct SimplifyResult {
   ProgressiveMesh pm;
   uint32_t triangles = 0;  // reached
   double bound = 0;        // guaranteed two-sided bound of the reached mesh
+  // With UVs: bound on the texture deviation — see docs/textures.md for exactly what it covers —
+  // max over the triangles of (box bound + L·δ), L the original's UV → surface Lipschitz constant.
+  double texture_bound = 0;
   StopReason stop = StopReason::NothingCollapsible;
   uint64_t evaluations = 0, collapses = 0;
 };
@@ -73,6 +98,7 @@ Mesh extract_lod(const ProgressiveMesh& pm, uint32_t triangles);
 // How many collapses reach at most `triangles`, and the bound there.
 size_t steps_for_triangles(const ProgressiveMesh& pm, uint32_t triangles);
 double bound_after(const ProgressiveMesh& pm, size_t steps);
+double texture_bound_after(const ProgressiveMesh& pm, size_t steps);
 
 }  // namespace boundlod
 

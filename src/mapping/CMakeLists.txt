@@ -8,4 +8,6 @@ target_sources(boundlod PRIVATE
   overlay.cpp
   placement.cpp
   projection.cpp
+  seams.cpp
+  texture.cpp
 )

@@ -1,5 +1,6 @@
 #include "mapping/evaluate.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mapping/deviation.h"
@@ -7,6 +8,7 @@
 #include "mapping/one_to_one.h"
 #include "mapping/overlay.h"
 #include "mapping/projection.h"
+#include "mapping/texture.h"
 #include "mapping/tolerances.h"
 
 namespace boundlod {
@@ -22,6 +24,7 @@ const char* reject_name(Reject r) {
     case Reject::NotOneToOne: return "not one-to-one";
     case Reject::EmptyKernel: return "empty kernel";
     case Reject::Uncertain: return "uncertain numerics";
+    case Reject::SeamTopology: return "seam topology";
   }
   return "?";
 }
@@ -37,7 +40,8 @@ struct Local {
   ProjectionFrame frame;
   double slack = 0, extent = 0, maxabs = 0;
   bool a_border = false, b_border = false;
-  const std::vector<Vec2>* uvs = nullptr;
+  const MeshView* view = nullptr;
+  std::vector<int> sector;  // §6: per old triangle (mapping/texture.h), when attributes are carried
 };
 
 // The minimiser of the sum of squared distances to the planes of the old triangles (a
@@ -74,13 +78,16 @@ bool quadric_hint(const Local& L, Vec2& out) {
   return true;
 }
 
-// How g relates to the border (§5.4). Interior: g is free. One end on the border: g is pinned
-// on it (the border is not moved). A border edge: g is pinned on one end and the other end slides
-// along the border onto g's new border edge by arc length (Bajaj & Schikore's length-
-// parameterised mapping of the border chain).
+// How g relates to the constraint polylines: borders (§5.4) and seams (§6, shared borders).
+// Interior: g is free. One end on a constraint: g is pinned on it (it is not moved). A
+// constraint edge: g is pinned on one end and the other end slides along the polyline onto g's
+// new edge towards `to` (borders: by arc length, Bajaj & Schikore's length-parameterised mapping;
+// seams: to an exactly representable point of that edge, see slide_along_seam).
 struct BorderPlan {
   int fixed = -1;  // local vertex g sits on
-  int moved = -1;  // local vertex moved along the border
+  int moved = -1;  // local vertex moved along the polyline
+  int to = -1;     // seam: local vertex at the far end of the new seam edge (g, to)
+  bool seam = false;
 };
 
 Reject prepare(const MeshView& mesh, uint32_t h, Local& L, bool& used_lp) {
@@ -89,7 +96,7 @@ Reject prepare(const MeshView& mesh, uint32_t h, Local& L, bool& used_lp) {
   if (!link_condition(c, h)) return Reject::LinkCondition;
   if (!gather_neighborhood(c, h, L.nb)) return Reject::LinkCondition;
   if (static_cast<int>(L.nb.old_tris.size()) > kMaxNeighborhoodTriangles) return Reject::TooLarge;
-  L.uvs = mesh.uvs;
+  L.view = &mesh;
   L.a_border = c.is_border_vertex(L.nb.a);
   L.b_border = c.is_border_vertex(L.nb.b);
   const int nv = 2 + L.nb.ring_size();
@@ -151,26 +158,59 @@ bool slide_along_border(Local& L, const BorderPlan& plan) {
          fan_ok(fan_angle_sum(L.nb.old_tris, L.nb.fan_b, 1, L.q.data()), !L.b_border);
 }
 
-// §6: g's texture coordinates are those of the old surface point it maps to — the old triangle
-// that contains p (the overlay's "g" point), interpolated there.
-Vec2 texture_at(const Local& L, Vec2 p, const std::vector<CellPoint>& points) {
-  for (const CellPoint& cp : points) {
-    if (!cp.generated) continue;
-    const auto& t = L.nb.old_tris[__builtin_ctzll(cp.old_mask)];
-    Vec2 a = L.q[t[0]], b = L.q[t[1]], c = L.q[t[2]];
-    double area = cross(b - a, c - a);
-    double w0 = cross(b - p, c - p) / area, w1 = cross(c - p, a - p) / area, w2 = 1 - w0 - w1;
-    const auto& uv = *L.uvs;
-    return w0 * uv[L.nb.global(t[0])] + w1 * uv[L.nb.global(t[1])] + w2 * uv[L.nb.global(t[2])];
-  }
-  return {};
+// x rounded to 44 significant bits, so that m·x is exact for any integer m < 2^8.
+double to_44_bits(double x) {
+  if (x == 0) return 0;
+  int e;
+  std::frexp(x, &e);
+  const double unit = std::ldexp(1.0, e - 44);
+  return std::nearbyint(x / unit) * unit;
+}
+
+// §6, a seam edge: the old seam polyline fixed → moved → to must become the new seam edge
+// g → to *exactly*, so that each side's old and new regions coincide (mapping/texture.h) and no
+// sliver of one side maps onto the other. g is at (0, 0) exactly (the frame's origin); `to`'s
+// planar image is rounded to 44 bits (any valid planar image defines a valid mapping: the checks
+// below are exact on the stored values), and the moved vertex goes to (m/256)·q_to, m the
+// arc-length fraction in 256ths — exact, hence exactly on the segment.
+bool slide_along_seam(Local& L, const BorderPlan& plan) {
+  const Vec2 g = L.q[plan.fixed];
+  if (!(g.x == 0 && g.y == 0)) return false;
+  Vec2& to = L.q[plan.to];
+  to = {to_44_bits(to.x), to_44_bits(to.y)};
+  // Keep clear of subnormals, where the products below would round.
+  for (double x : {to.x, to.y})
+    if (x != 0 && std::fabs(x) < 1e-280) return false;
+  const double l0 = length(L.pos[plan.moved] - L.pos[plan.fixed]), l1 = length(L.pos[plan.to] - L.pos[plan.moved]);
+  if (!(l0 + l1 > 0)) return false;
+  const double m = std::clamp(std::nearbyint(256 * l0 / (l0 + l1)), 1.0, 255.0);
+  L.q[plan.moved] = {std::ldexp(m * to.x, -8), std::ldexp(m * to.y, -8)};
+  if (!all_positive(L.nb.old_tris, L.q.data())) return false;
+  return fan_ok(fan_angle_sum(L.nb.old_tris, L.nb.fan_a, 0, L.q.data()), !L.a_border) &&
+         fan_ok(fan_angle_sum(L.nb.old_tris, L.nb.fan_b, 1, L.q.data()), !L.b_border);
+}
+
+// §6: g's corner values and, with UVs, the new triangles' δ and texture bound.
+bool carry_attributes(const Local& L, Vec2 p, const BorderPlan& plan, const std::vector<CellPoint>& points,
+                      CollapseEvaluation& out) {
+  const MeshView& m = *L.view;
+  AttributeView av{m.conn, m.attributes, m.seams, m.uv_delta};
+  if (!new_corner_values(av, L.nb, L.sector, plan.fixed, L.q.data(), p, points, out.corner_values)) return false;
+  out.texture_bound = 0;
+  if (m.attributes->layout.uv < 0) return true;
+  propagate_uv_deltas(av, L.nb, L.sector, L.q.data(), p, points, out.corner_values, out.new_uv_delta);
+  for (size_t j = 0; j < out.new_boxes.size(); ++j)
+    out.texture_bound = std::max(out.texture_bound, farthest_corner(out.new_boxes[j]) + m.uv_lipschitz * out.new_uv_delta[j]);
+  return true;
 }
 
 // Overlay, height and boxes for one planar position; returns false on numerical doubt.
 bool evaluate_position(const Local& L, Vec2 p, const BorderPlan& plan, const CollapseOptions& options,
                        CollapseEvaluation& out, std::vector<CellPoint>& points) {
   OverlayInput in{&L.nb, &L.frame, L.pos.data(), L.q.data(), p, plan.fixed, plan.moved, -1};
-  if (plan.moved >= 0) in.moved_new_tri = plan.fixed == 0 ? 0 : L.nb.new_count() - 1;
+  if (plan.moved >= 0 && !plan.seam) in.moved_new_tri = plan.fixed == 0 ? 0 : L.nb.new_count() - 1;
+  // A seam's moved vertex lies exactly on the new edge (g, to), between two new triangles.
+  if (plan.seam) in.moved_new_tri = plan.to - 2 < L.nb.new_count() ? plan.to - 2 : plan.to - 3;
   if (!build_overlay(in, points)) return false;
   const Vec3 d = L.frame.d;
   double t = 0;  // a pinned g stays on its vertex: the frame's origin
@@ -196,7 +236,7 @@ bool evaluate_position(const Local& L, Vec2 p, const BorderPlan& plan, const Col
   out.incremental = incremental_deviation(points, d, t);
   out.position = plan.fixed >= 0 ? L.pos[plan.fixed] : lift(L.frame, p, t);
   out.planar = p;
-  if (L.uvs) out.uv = texture_at(L, p, points);
+  if (L.view->attributes && !carry_attributes(L, p, plan, points, out)) return false;
   return std::isfinite(out.bound);
 }
 
@@ -210,22 +250,21 @@ void keep_better(const CollapseEvaluation& trial, Candidate kind, const Collapse
   best.incremental = trial.incremental;
   best.bound = trial.bound;
   best.new_boxes = trial.new_boxes;
-  best.uv = trial.uv;
+  best.corner_values = trial.corner_values;
+  best.new_uv_delta = trial.new_uv_delta;
+  best.texture_bound = trial.texture_bound;
   best.candidate = kind;
   any = true;
 }
 
-// §5.4: g pinned on one end (and, for a border edge, the other end sliding along the border).
-void evaluate_border(Local& L, bool border_edge, const CollapseOptions& options, CollapseEvaluation& result,
-                     bool& any) {
+// §5.4 and §6: g pinned on one end (and, for a constraint edge, the other end sliding along it).
+void evaluate_border(Local& L, const std::vector<BorderPlan>& plans, const CollapseOptions& options,
+                     CollapseEvaluation& result, bool& any) {
   thread_local std::vector<CellPoint> points;
   CollapseEvaluation trial;
-  std::vector<BorderPlan> plans;
-  if (border_edge) plans = {{0, 1}, {1, 0}};
-  else plans = {{L.a_border ? 0 : 1, -1}};
   for (const BorderPlan& plan : plans) {
     if (project_old(L, plan.fixed) != Reject::None) continue;
-    if (plan.moved >= 0 && !slide_along_border(L, plan)) continue;
+    if (plan.moved >= 0 && !(plan.seam ? slide_along_seam(L, plan) : slide_along_border(L, plan))) continue;
     const Vec2 p = L.q[plan.fixed];
     if (!new_fan_valid(p, L.q.data() + 2, L.nb.ring_size(), L.nb.closed)) continue;
     if (!evaluate_position(L, p, plan, options, trial, points)) continue;
@@ -242,12 +281,49 @@ void evaluate_border(Local& L, bool border_edge, const CollapseOptions& options,
 
 }  // namespace
 
+namespace {
+
+bool on_seam(const MeshView& m, uint32_t v) { return m.seams && m.seams->on_seam(v); }
+bool constrained(const MeshView& m, uint32_t v) { return m.conn->is_border_vertex(v) || on_seam(m, v); }
+bool pinned(const MeshView& m, uint32_t v) { return m.seams && m.seams->pinned[v]; }
+
+// The ways to collapse h (§5.4, §6); empty when the constraints forbid it.
+std::vector<BorderPlan> constraint_plans(const MeshView& m, const Local& L, uint32_t h) {
+  const Connectivity& c = *m.conn;
+  const uint32_t a = c.origin(h), b = c.target(h);
+  std::vector<BorderPlan> plans;
+  if (c.is_border_edge(h)) {
+    for (BorderPlan p : {BorderPlan{0, 1}, BorderPlan{1, 0}})
+      if (!pinned(m, L.nb.global(p.moved))) plans.push_back(p);
+  } else if (m.seams && m.seams->seam[h]) {
+    for (BorderPlan p : {BorderPlan{0, 1}, BorderPlan{1, 0}}) {
+      const uint32_t kept = L.nb.global(p.fixed), moved = L.nb.global(p.moved);
+      if (pinned(m, moved)) continue;
+      const uint32_t to = other_seam_neighbor(c, *m.seams, moved, kept);
+      const auto it = std::find(L.nb.ring.begin(), L.nb.ring.end(), to);
+      if (it == L.nb.ring.end()) continue;
+      p.to = 2 + static_cast<int>(it - L.nb.ring.begin());
+      p.seam = true;
+      plans.push_back(p);
+    }
+  } else if (constrained(m, a) && !constrained(m, b)) {
+    plans.push_back({0, -1});
+  } else if (constrained(m, b) && !constrained(m, a)) {
+    plans.push_back({1, -1});  // only a border edge's end can be b here (h was oriented)
+  }
+  return plans;
+}
+
+}  // namespace
+
 CollapseEvaluation evaluate_collapse(const MeshView& mesh, uint32_t h, const CollapseOptions& options) {
   CollapseEvaluation result;
   const Connectivity& c = *mesh.conn;
-  // An interior edge with one end on the border collapses onto that end; orient h so that the
-  // border end is a (the kept vertex of collapse_edge).
-  if (!c.is_border_edge(h) && !c.is_border_vertex(c.origin(h)) && c.is_border_vertex(c.target(h))) h = c.twin[h];
+  // An edge off the constraints with one end on a border or seam collapses onto that end; orient
+  // h so that the constrained end is a (the kept vertex of collapse_edge).
+  if (!c.is_border_edge(h) && !(mesh.seams && mesh.seams->seam[h]) && !constrained(mesh, c.origin(h)) &&
+      constrained(mesh, c.target(h)))
+    h = c.twin[h];
   result.collapse_he = h;
   // Scratch reused across evaluations on this thread (evaluation is the hot path: §7.1).
   thread_local Local L;
@@ -256,9 +332,17 @@ CollapseEvaluation evaluate_collapse(const MeshView& mesh, uint32_t h, const Col
   L.old_boxes.clear();
   result.reason = prepare(mesh, h, L, result.used_lp_direction);
   if (!result.ok()) return result;
+  if (mesh.attributes) old_sectors({mesh.conn, mesh.attributes, mesh.seams, mesh.uv_delta}, L.nb, L.sector);
   bool any = false;
-  if (L.a_border || L.b_border) {
-    evaluate_border(L, c.is_border_edge(h), options, result, any);
+  if (constrained(mesh, L.nb.a) || constrained(mesh, L.nb.b)) {
+    const std::vector<BorderPlan> plans = constraint_plans(mesh, L, h);
+    // Two constrained ends joined off the constraints: a pure border pair is refused by the link
+    // condition already; with a seam it would join two polylines (or cut one short).
+    if (plans.empty() && !c.is_border_edge(h) && !(mesh.seams && mesh.seams->seam[h])) {
+      result.reason = Reject::SeamTopology;
+      return result;
+    }
+    evaluate_border(L, plans, options, result, any);
     if (!any) result.reason = Reject::EmptyKernel;
     else result.new_tri_ids = L.nb.new_tri_ids;
     return result;

@@ -11,6 +11,7 @@
 #include "mapping/box.h"
 #include "mapping/overlay.h"
 #include "mapping/placement.h"
+#include "mapping/seams.h"
 #include "mesh/connectivity.h"
 
 namespace boundlod {
@@ -25,6 +26,7 @@ enum class Reject {
   NotOneToOne,          // §4.3: a fan of a or b covers the angle space more than once
   EmptyKernel,          // §4.2: no valid position for the generated vertex
   Uncertain,            // the overlay could not be built without numerical doubt
+  SeamTopology,         // §6: an edge off the seams joining two seam/border vertices
 };
 
 const char* reject_name(Reject r);
@@ -48,8 +50,14 @@ struct MeshView {
   const std::vector<Vec3>* positions;
   const std::vector<Box>* boxes;  // per triangle id
   const std::vector<uint8_t>* locked = nullptr;  // per vertex: never collapsed (junctions)
-  // §6: per-vertex texture coordinates (vertices on a UV seam are locked), or null.
-  const std::vector<Vec2>* uvs = nullptr;
+  // §6: per-corner attributes and the seams they define (mapping/seams.h), or null. Seam edges
+  // are constraint edges like borders; seam corners (`seams->pinned`) may be kept, never removed.
+  const CornerAttributes* attributes = nullptr;
+  const SeamState* seams = nullptr;
+  // With UVs: per triangle id, the bound δ on |uv(q) − uv_orig(o(q))| (mapping/texture.h), and
+  // the original's UV → surface Lipschitz constant.
+  const std::vector<double>* uv_delta = nullptr;
+  double uv_lipschitz = 0;
 };
 
 struct CollapseEvaluation {
@@ -62,7 +70,11 @@ struct CollapseEvaluation {
   Vec2 planar;                        // the generated vertex's planar position p
   int moved = -1;                     // §5.4: 0 (a) or 1 (b) slid along the border, or −1
   Vec2 moved_to;                      // its planar image
-  Vec2 uv;                            // §6: g's texture coordinates through the mapping (if uvs)
+  // §6 (with attributes): g's corner values in each new triangle (layout.dim each); with UVs, each
+  // new triangle's δ and the texture bound max_j (box bound_j + uv_lipschitz · δ_j).
+  std::vector<double> corner_values;
+  std::vector<double> new_uv_delta;
+  double texture_bound = 0;
   double incremental = 0;             // max deviation between the old and new neighbourhoods
   double bound = 0;                   // largest box bound among the new triangles
   std::vector<uint32_t> new_tri_ids;  // the triangles that survive, in the neighbourhood's order

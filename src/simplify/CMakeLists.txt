@@ -1,5 +1,6 @@
 # simplify/: the greedy loop, lazy queue, stop criteria, progressive-mesh recording and extraction.
 target_sources(boundlod PRIVATE
+  attributes.cpp
   progressive.cpp
   scene.cpp
   simplify.cpp

@@ -2,6 +2,7 @@
 // first k collapses is a union of vertex ids plus a filter of the triangles whose corners merged,
 // linear in the size of the base mesh plus k.
 #include <algorithm>
+#include <array>
 #include <map>
 
 #include "boundlod/simplify.h"
@@ -22,21 +23,66 @@ double bound_after(const ProgressiveMesh& pm, size_t steps) {
   return steps == 0 ? 0.0 : pm.collapses[std::min(steps, pm.collapses.size()) - 1].bound;
 }
 
+double texture_bound_after(const ProgressiveMesh& pm, size_t steps) {
+  return steps == 0 ? 0.0 : pm.collapses[std::min(steps, pm.collapses.size()) - 1].texture_bound;
+}
+
+namespace {
+
+// Per-channel deduplication of attribute values into an output array, in first-use order.
+template <class V, class Key>
+uint32_t intern(std::map<Key, uint32_t>& index, std::vector<V>& values, const V& v, const Key& key) {
+  auto [it, fresh] = index.emplace(key, static_cast<uint32_t>(values.size()));
+  if (fresh) values.push_back(v);
+  return it->second;
+}
+
+// §6: every corner's attributes after the first `steps` collapses: the last update written to it,
+// else the base mesh's own value. Positions are per vertex (welded); attributes stay per corner.
+void extract_attributes(const ProgressiveMesh& pm, size_t steps, const std::vector<uint32_t>& kept_tris, Mesh& out) {
+  const Mesh& base = pm.base;
+  std::vector<int64_t> last(pm.corner_begin.empty() ? 0 : 3 * base.triangles.size(), -1);
+  for (size_t k = 0; k < steps && !pm.corner_begin.empty(); ++k)
+    for (uint32_t u = pm.corner_begin[k]; u < pm.corner_begin[k + 1]; ++u) last[pm.corner_updates[u].corner] = u;
+  std::map<std::array<double, 2>, uint32_t> uv_index;
+  std::map<std::array<double, 3>, uint32_t> normal_index;
+  std::map<std::array<double, 4>, uint32_t> color_index;
+  for (uint32_t ti : kept_tris) {
+    Tri ut{}, nt{}, ct{};
+    for (int k = 0; k < 3; ++k) {
+      const size_t corner = 3 * size_t{ti} + k;
+      const CornerUpdate* u = !last.empty() && last[corner] >= 0 ? &pm.corner_updates[last[corner]] : nullptr;
+      if (base.has_uvs()) {
+        const Vec2 v = u ? u->uv : base.uvs[base.uv_triangles[ti][k]];
+        ut[k] = intern(uv_index, out.uvs, v, {v.x, v.y});
+      }
+      if (base.has_normals()) {
+        const Vec3 v = u ? u->normal : base.normals[base.normal_triangles[ti][k]];
+        nt[k] = intern(normal_index, out.normals, v, {v.x, v.y, v.z});
+      }
+      if (base.has_colors()) {
+        const Vec4 v = u ? u->color : base.colors[base.color_triangles[ti][k]];
+        ct[k] = intern(color_index, out.colors, v, {v.x, v.y, v.z, v.w});
+      }
+    }
+    if (base.has_uvs()) out.uv_triangles.push_back(ut);
+    if (base.has_normals()) out.normal_triangles.push_back(nt);
+    if (base.has_colors()) out.color_triangles.push_back(ct);
+  }
+}
+
+}  // namespace
+
 Mesh extract_steps(const ProgressiveMesh& pm, size_t steps) {
   steps = std::min(steps, pm.collapses.size());
   const Mesh& base = pm.base;
   std::vector<uint32_t> parent(base.positions.size());
   std::vector<Vec3> pos = base.positions;
-  // §6: a vertex that was kept by a collapse has the UV the mapping gave it; every other vertex
-  // keeps its corners' own UVs (seam vertices are never collapsed, so nothing merged into them).
-  std::vector<Vec2> uv(base.has_uvs() ? base.positions.size() : 0);
-  std::vector<uint8_t> moved(uv.size(), 0);
   for (uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
   for (size_t k = 0; k < steps; ++k) {
     const CollapseRecord& c = pm.collapses[k];
     parent[c.removed] = c.kept;
     pos[c.kept] = c.position;
-    if (!uv.empty()) uv[c.kept] = c.uv, moved[c.kept] = 1;
   }
   // Resolve chains with path halving: each vertex ends at the survivor it merged into.
   // Locked junction copies never move, so mapping them to their origin re-welds the pieces.
@@ -50,21 +96,12 @@ Mesh extract_steps(const ProgressiveMesh& pm, size_t steps) {
   };
   Mesh out;
   std::vector<uint32_t> remap(base.positions.size(), kUnset);
-  std::map<std::pair<double, double>, uint32_t> uv_index;  // shared UV values, in first-use order
+  std::vector<uint32_t> kept_tris;
   for (size_t ti = 0; ti < base.triangles.size(); ++ti) {
     const Tri& t = base.triangles[ti];
     Tri r{find(t[0]), find(t[1]), find(t[2])};
     if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) continue;  // the collapsed edge's triangles
-    if (!uv.empty()) {
-      Tri ut;
-      for (int k = 0; k < 3; ++k) {
-        Vec2 value = moved[r[k]] ? uv[r[k]] : base.uvs[base.uv_triangles[ti][k]];
-        auto [it, fresh] = uv_index.emplace(std::make_pair(value.x, value.y), static_cast<uint32_t>(out.uvs.size()));
-        if (fresh) out.uvs.push_back(value);
-        ut[k] = it->second;
-      }
-      out.uv_triangles.push_back(ut);
-    }
+    kept_tris.push_back(static_cast<uint32_t>(ti));
     for (uint32_t& v : r) {
       if (remap[v] == kUnset) {
         remap[v] = static_cast<uint32_t>(out.positions.size());
@@ -74,6 +111,7 @@ Mesh extract_steps(const ProgressiveMesh& pm, size_t steps) {
     }
     out.triangles.push_back(r);
   }
+  extract_attributes(pm, steps, kept_tris, out);
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include "mapping/evaluate.h"
 #include "mesh/connectivity.h"
 #include "mesh/split.h"
+#include "simplify/attributes.h"
 
 namespace boundlod {
 
@@ -38,11 +39,12 @@ class Simplifier {
   Simplifier(const Mesh& mesh, const SimplifyOptions& options, std::vector<uint8_t> locked)
       : options_(options), locked_(std::move(locked)), positions_(mesh.positions), conn_(build_connectivity(mesh.triangles, mesh.positions.size())),
         boxes_(mesh.triangles.size()), version_(conn_.twin.size(), 0), dirty_(conn_.twin.size(), 0),
-        cost_(conn_.twin.size(), std::numeric_limits<double>::infinity()) {
+        cost_(conn_.twin.size(), std::numeric_limits<double>::infinity()), attrs_(mesh, conn_, options) {
     // The queue is ordered by the bound at the paper's height (§5.2), which is cheap; the collapse
     // itself, when chosen, re-evaluates with the height that minimises the bound directly, which
     // can only lower it (minimise_box_bound never returns a worse height).
-    lock_uv_seams(mesh);
+    if (options.lock_seams && attrs_.active())
+      for (uint32_t v = 0; v < locked_.size(); ++v) locked_[v] |= attrs_.seams().on_seam(v);
     eval_options_.height = HeightRule::MinIncremental;
     eval_options_.cost_only = true;
     final_options_.height = options.paper_height ? HeightRule::MinIncremental : HeightRule::MinBoxBound;
@@ -51,17 +53,19 @@ class Simplifier {
   SimplifyResult run(const Mesh& mesh);
 
  private:
-  MeshView view() const { return {&conn_, &positions_, &boxes_, &locked_, uvs_.empty() ? nullptr : &uvs_}; }
+  MeshView view() const {
+    MeshView v{&conn_, &positions_, &boxes_, &locked_};
+    attrs_.fill(v);
+    return v;
+  }
   uint32_t canonical(uint32_t h) const { return conn_.twin[h] != kNone && conn_.twin[h] < h ? conn_.twin[h] : h; }
   void evaluate_and_push(uint32_t h);
   void collapse(const CollapseEvaluation& ev, SimplifyResult& result);
   void touch_around(uint32_t v);
-  void lock_uv_seams(const Mesh& mesh);
   void mark_dirty(uint32_t h);
 
   SimplifyOptions options_;
   std::vector<uint8_t> locked_;
-  std::vector<Vec2> uvs_;  // per vertex, when the mesh has UVs (seam vertices are locked)
   CollapseOptions eval_options_, final_options_;
   std::vector<Vec3> positions_;
   Connectivity conn_;
@@ -72,29 +76,9 @@ class Simplifier {
   std::priority_queue<QueueEntry> queue_;
   std::vector<uint32_t> affected_, ring_;
   uint64_t evaluations_ = 0, final_evaluations_ = 0;
-  double bound_ = 0;
+  double bound_ = 0, texture_bound_ = 0;
+  AttributeState attrs_;  // §6: per-corner attributes and seams (src/simplify/attributes.h)
 };
-
-// §6: a vertex whose corners carry different texture coordinates sits on a UV seam (a border
-// between texture patches). Until seams are simplified as shared borders, such vertices are
-// locked; every other vertex has one UV, carried through each collapse by the mapping.
-void Simplifier::lock_uv_seams(const Mesh& mesh) {
-  if (!mesh.has_uvs()) return;
-  const auto nv = mesh.positions.size();
-  uvs_.assign(nv, Vec2{});
-  std::vector<uint8_t> seen(nv, 0);
-  for (size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t v = mesh.triangles[t][k];
-      const Vec2 uv = mesh.uvs[mesh.uv_triangles[t][k]];
-      if (!seen[v]) {
-        seen[v] = 1;
-        uvs_[v] = uv;
-      } else if (!(uvs_[v] == uv)) {
-        locked_[v] = 1;
-      }
-    }
-}
 
 void Simplifier::evaluate_and_push(uint32_t h) {
   ++version_[h];
@@ -139,8 +123,9 @@ void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) 
   positions_[a] = ev.position;
   for (size_t j = 0; j < ev.new_tri_ids.size(); ++j) boxes_[ev.new_tri_ids[j]] = ev.new_boxes[j];
   bound_ = std::max(bound_, ev.bound);
-  if (!uvs_.empty()) uvs_[a] = ev.uv;
-  result.pm.collapses.push_back({a, b, ev.position, bound_, ev.uv});
+  texture_bound_ = std::max(texture_bound_, ev.texture_bound);
+  attrs_.apply(conn_, ev, a, result.pm);
+  result.pm.collapses.push_back({a, b, ev.position, bound_, texture_bound_});
   result.pm.triangles_after.push_back(conn_.alive_triangles);
   if (options_.heavy_checks) {
     std::string problem = validate_around(conn_, a);
@@ -189,10 +174,22 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
     // stored per edge, so it is recomputed for the collapse (counted apart from the evaluations).
     ++final_evaluations_;
     CollapseEvaluation ev = evaluate_collapse(view(), h, final_options_);
+    if (!ev.ok() && attrs_.active()) {  // §6: carrying the attributes found a doubt the cost did not
+      cost_[h] = std::numeric_limits<double>::infinity();
+      ++version_[h];
+      continue;
+    }
     if (!ev.ok()) throw std::logic_error("a clean edge's evaluation changed without a nearby collapse");
     if (std::max(bound_, ev.bound) > options_.max_error) {
       result.stop = StopReason::ErrorLimit;
       break;
+    }
+    if (attrs_.has_uvs() && std::max(texture_bound_, ev.texture_bound) > options_.max_texture_error) {
+      // The queue is ordered by the geometric bound, so this edge alone is skipped (until a
+      // collapse nearby marks it again) rather than ending the run.
+      cost_[h] = std::numeric_limits<double>::infinity();
+      ++version_[h];
+      continue;
     }
     ++version_[h];
     collapse(ev, result);
@@ -204,6 +201,7 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
   }
   result.triangles = conn_.alive_triangles;
   result.bound = bound_;
+  result.texture_bound = texture_bound_;
   result.evaluations = evaluations_;
   result.collapses = result.pm.collapses.size();
   return result;
@@ -213,9 +211,10 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
 
 SimplifyResult simplify(const Mesh& input, const SimplifyOptions& options) {
   Mesh mesh = input;
+  // Attributes not asked for are dropped (mapping/seams.h: the others constrain the collapses).
   if (!options.keep_uvs) mesh.uvs.clear(), mesh.uv_triangles.clear();
-  // Normals and colours are not carried yet: the LOD's are recomputed by whoever renders it.
-  mesh.normals.clear(), mesh.normal_triangles.clear(), mesh.colors.clear(), mesh.color_triangles.clear();
+  if (!options.keep_normals) mesh.normals.clear(), mesh.normal_triangles.clear();
+  if (!options.keep_colors) mesh.colors.clear(), mesh.color_triangles.clear();
   // The paper's split into manifold surfaces (§8); see mesh/split.h. Going beyond it, the
   // junction vertices are locked so that the pieces stay joined there.
   // A face with a repeated vertex is a segment (or a point), not surface: it is dropped. Its

@@ -1,0 +1,176 @@
+#include "mapping/texture.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mapping/tolerances.h"
+
+namespace boundlod {
+namespace {
+
+uint32_t corner_he(const EdgeNeighborhood& nb, int k, int i) { return 3 * nb.old_tri_ids[k] + static_cast<uint32_t>(i); }
+
+// Corner of old triangle k at local vertex `local`, or −1.
+int corner_at(const EdgeNeighborhood& nb, int k, int local) {
+  for (int i = 0; i < 3; ++i)
+    if (nb.old_tris[k][i] == local) return i;
+  return -1;
+}
+
+void barycentric(Vec2 a, Vec2 b, Vec2 c, Vec2 x, double w[3]) {
+  const double area = cross(b - a, c - a);
+  w[0] = cross(b - x, c - x) / area;
+  w[1] = cross(c - x, a - x) / area;
+  w[2] = 1.0 - w[0] - w[1];
+}
+
+Vec2 old_uv(const AttributeView& v, const EdgeNeighborhood& nb, int k, const Vec2* q, Vec2 x) {
+  const auto& t = nb.old_tris[k];
+  double w[3];
+  barycentric(q[t[0]], q[t[1]], q[t[2]], x, w);
+  Vec2 r{};
+  for (int i = 0; i < 3; ++i) r = r + w[i] * v.attributes->uv(corner_he(nb, k, i));
+  return r;
+}
+
+// UVs of new triangle j's three corners (g, ring[j], ring[j+1]).
+void new_tri_uvs(const AttributeView& v, const EdgeNeighborhood& nb, int j, const std::vector<double>& g_values,
+                 Vec2 out[3]) {
+  const AttributeLayout& l = v.attributes->layout;
+  const int m = nb.ring_size(), k = slot_of_new(nb, j);
+  out[0] = {g_values[static_cast<size_t>(j) * l.dim + l.uv], g_values[static_cast<size_t>(j) * l.dim + l.uv + 1]};
+  out[1] = v.attributes->uv(corner_he(nb, k, corner_at(nb, k, 2 + j)));
+  out[2] = v.attributes->uv(corner_he(nb, k, corner_at(nb, k, 2 + (j + 1) % m)));
+}
+
+}  // namespace
+
+int slot_of_new(const EdgeNeighborhood& nb, int j) {
+  const auto it = std::find(nb.old_tri_ids.begin(), nb.old_tri_ids.end(), nb.new_tri_ids[j]);
+  return static_cast<int>(it - nb.old_tri_ids.begin());
+}
+
+int old_sectors(const AttributeView& v, const EdgeNeighborhood& nb, std::vector<int>& sector) {
+  const int n = static_cast<int>(nb.old_tris.size());
+  sector.resize(n);
+  for (int k = 0; k < n; ++k) sector[k] = k;
+  auto find = [&sector](int k) {
+    while (sector[k] != k) k = sector[k] = sector[sector[k]];
+    return k;
+  };
+  const Connectivity& c = *v.conn;
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < 3; ++i) {
+      const uint32_t h = corner_he(nb, k, i);
+      const int x0 = nb.old_tris[k][i], x1 = nb.old_tris[k][(i + 1) % 3];
+      if ((x0 > 1 && x1 > 1) || c.twin[h] == kNone || (v.seams && v.seams->seam[h])) continue;
+      const auto it = std::find(nb.old_tri_ids.begin(), nb.old_tri_ids.end(), tri_of(c.twin[h]));
+      if (it == nb.old_tri_ids.end()) continue;
+      sector[find(k)] = find(static_cast<int>(it - nb.old_tri_ids.begin()));
+    }
+  // Renumber compactly (roots first: the parent array is overwritten afterwards).
+  thread_local std::vector<int> root, id;
+  root.resize(n);
+  id.assign(n, -1);
+  int count = 0;
+  for (int k = 0; k < n; ++k) {
+    root[k] = find(k);
+    if (id[root[k]] < 0) id[root[k]] = count++;
+  }
+  for (int k = 0; k < n; ++k) sector[k] = id[root[k]];
+  return count;
+}
+
+bool new_corner_values(const AttributeView& v, const EdgeNeighborhood& nb, const std::vector<int>& sector, int fixed,
+                       const Vec2* q, Vec2 p, const std::vector<CellPoint>& points, std::vector<double>& out) {
+  const int dim = v.attributes->layout.dim, n = nb.new_count();
+  out.assign(static_cast<size_t>(n) * dim, 0.0);
+  if (fixed < 0) {
+    // No seam at a or b: the old field is continuous, any old triangle at p gives its value.
+    for (const CellPoint& cp : points) {
+      if (!cp.generated) continue;
+      const int k = __builtin_ctzll(cp.old_mask);
+      const auto& t = nb.old_tris[k];
+      double w[3];
+      barycentric(q[t[0]], q[t[1]], q[t[2]], p, w);
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < 3; ++i) {
+          const double* x = v.attributes->at(corner_he(nb, k, i));
+          for (int d = 0; d < dim; ++d) out[static_cast<size_t>(j) * dim + d] += w[i] * x[d];
+        }
+      return true;
+    }
+    return false;
+  }
+  for (int j = 0; j < n; ++j) {
+    const int slot = slot_of_new(nb, j);
+    int k = corner_at(nb, slot, fixed) >= 0 ? slot : -1;
+    for (int o = 0; k < 0 && o < static_cast<int>(nb.old_tris.size()); ++o)
+      if (sector[o] == sector[slot] && corner_at(nb, o, fixed) >= 0) k = o;
+    if (k < 0) return false;
+    const double* x = v.attributes->at(corner_he(nb, k, corner_at(nb, k, fixed)));
+    std::copy(x, x + dim, out.begin() + static_cast<std::ptrdiff_t>(j) * dim);
+  }
+  return true;
+}
+
+void propagate_uv_deltas(const AttributeView& v, const EdgeNeighborhood& nb, const std::vector<int>& sector,
+                         const Vec2* q, Vec2 p, const std::vector<CellPoint>& points, const std::vector<double>& g_values,
+                         std::vector<double>& new_delta) {
+  const int n = nb.new_count(), m = nb.ring_size();
+  new_delta.assign(n, 0.0);
+  thread_local std::vector<int> slot;
+  slot.resize(n);
+  double uv_size = 0;
+  for (int j = 0; j < n; ++j) {
+    slot[j] = slot_of_new(nb, j);
+    Vec2 uv[3];
+    new_tri_uvs(v, nb, j, g_values, uv);
+    for (const Vec2& u : uv) uv_size = std::max({uv_size, std::fabs(u.x), std::fabs(u.y)});
+  }
+  for (const CellPoint& cp : points) {
+    for (uint64_t nm = cp.new_mask; nm; nm &= nm - 1) {
+      const int j = __builtin_ctzll(nm);
+      Vec2 uv[3];
+      new_tri_uvs(v, nb, j, g_values, uv);
+      double w[3];
+      barycentric(p, q[2 + j], q[2 + (j + 1) % m], cp.where, w);
+      const Vec2 un = w[0] * uv[0] + w[1] * uv[1] + w[2] * uv[2];
+      for (uint64_t om = cp.old_mask; om; om &= om - 1) {
+        const int k = __builtin_ctzll(om);
+        if (sector[k] != sector[slot[j]]) continue;  // they meet only on the seam line
+        const double d = length(un - old_uv(v, nb, k, q, cp.where)) + (*v.uv_delta)[nb.old_tri_ids[k]];
+        new_delta[j] = std::max(new_delta[j], d);
+      }
+    }
+  }
+  // Rounding of the barycentric evaluations (as for the boxes, mapping/tolerances.h), relative
+  // to the size of the UVs involved.
+  for (double& d : new_delta) d += kRelativeSlack * (uv_size + 1e-300);
+}
+
+double uv_to_surface_lipschitz(const Mesh& mesh) {
+  if (!mesh.has_uvs()) return 0;
+  double worst = 0;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Tri& v = mesh.triangles[t];
+    const Tri& u = mesh.uv_triangles[t];
+    const Vec3 e1 = mesh.positions[v[1]] - mesh.positions[v[0]], e2 = mesh.positions[v[2]] - mesh.positions[v[0]];
+    const Vec2 f1 = mesh.uvs[u[1]] - mesh.uvs[u[0]], f2 = mesh.uvs[u[2]] - mesh.uvs[u[0]];
+    const double det = cross(f1, f2);
+    if (length(cross(e1, e2)) == 0) continue;  // no surface: nothing to reach
+    if (!(std::fabs(det) > 0)) return std::numeric_limits<double>::infinity();
+    // J = [e1 e2]·[f1 f2]⁻¹ (3×2); its largest singular value is sqrt of the largest
+    // eigenvalue of JᵀJ.
+    const double i00 = f2.y / det, i01 = -f2.x / det, i10 = -f1.y / det, i11 = f1.x / det;
+    const Vec3 c0 = i00 * e1 + i10 * e2, c1 = i01 * e1 + i11 * e2;
+    const double a = dot(c0, c0), b = dot(c0, c1), d = dot(c1, c1);
+    const double lmax = 0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b);
+    // Rounding of this computation: a relative 1e-12 margin is far above it.
+    worst = std::max(worst, std::sqrt(lmax) * (1 + 1e-12));
+  }
+  return worst;
+}
+
+}  // namespace boundlod
