@@ -85,6 +85,7 @@ struct SimplifyResult {
   // With UVs: bound on the texture deviation — see docs/textures.md for exactly what it covers —
   // max over the triangles of (box bound + L·δ), L the original's UV → surface Lipschitz constant.
   double texture_bound = 0;
+  double uv_lipschitz = 0;  // L above (0 without UVs)
   StopReason stop = StopReason::NothingCollapsible;
   uint64_t evaluations = 0, collapses = 0;
 };

@@ -194,13 +194,15 @@ bool slide_along_seam(Local& L, const BorderPlan& plan) {
 bool carry_attributes(const Local& L, Vec2 p, const BorderPlan& plan, const std::vector<CellPoint>& points,
                       CollapseEvaluation& out) {
   const MeshView& m = *L.view;
-  AttributeView av{m.conn, m.attributes, m.seams, m.uv_delta};
+  AttributeView av{m.conn, m.attributes, m.seams, m.uv_boxes};
   if (!new_corner_values(av, L.nb, L.sector, plan.fixed, L.q.data(), p, points, out.corner_values)) return false;
   out.texture_bound = 0;
   if (m.attributes->layout.uv < 0) return true;
-  propagate_uv_deltas(av, L.nb, L.sector, L.q.data(), p, points, out.corner_values, out.new_uv_delta);
+  propagate_uv_boxes(av, L.nb, L.sector, L.q.data(), p, points, out.corner_values, out.new_uv_boxes);
+  // New triangle j keeps slot new_tri_ids[j], of the same chart (sectors never cross a seam).
   for (size_t j = 0; j < out.new_boxes.size(); ++j)
-    out.texture_bound = std::max(out.texture_bound, farthest_corner(out.new_boxes[j]) + m.uv_lipschitz * out.new_uv_delta[j]);
+    out.texture_bound = std::max(out.texture_bound, farthest_corner(out.new_boxes[j]) +
+                                                         (*m.uv_stretch)[L.nb.new_tri_ids[j]].reach(out.new_uv_boxes[j]));
   return true;
 }
 
@@ -251,7 +253,7 @@ void keep_better(const CollapseEvaluation& trial, Candidate kind, const Collapse
   best.bound = trial.bound;
   best.new_boxes = trial.new_boxes;
   best.corner_values = trial.corner_values;
-  best.new_uv_delta = trial.new_uv_delta;
+  best.new_uv_boxes = trial.new_uv_boxes;
   best.texture_bound = trial.texture_bound;
   best.candidate = kind;
   any = true;
@@ -332,7 +334,7 @@ CollapseEvaluation evaluate_collapse(const MeshView& mesh, uint32_t h, const Col
   L.old_boxes.clear();
   result.reason = prepare(mesh, h, L, result.used_lp_direction);
   if (!result.ok()) return result;
-  if (mesh.attributes) old_sectors({mesh.conn, mesh.attributes, mesh.seams, mesh.uv_delta}, L.nb, L.sector);
+  if (mesh.attributes) old_sectors({mesh.conn, mesh.attributes, mesh.seams, mesh.uv_boxes}, L.nb, L.sector);
   bool any = false;
   if (constrained(mesh, L.nb.a) || constrained(mesh, L.nb.b)) {
     const std::vector<BorderPlan> plans = constraint_plans(mesh, L, h);

@@ -12,6 +12,7 @@
 #include "mapping/overlay.h"
 #include "mapping/placement.h"
 #include "mapping/seams.h"
+#include "mapping/texture.h"
 #include "mesh/connectivity.h"
 
 namespace boundlod {
@@ -56,8 +57,8 @@ struct MeshView {
   const SeamState* seams = nullptr;
   // With UVs: per triangle id, the bound δ on |uv(q) − uv_orig(o(q))| (mapping/texture.h), and
   // the original's UV → surface Lipschitz constant.
-  const std::vector<double>* uv_delta = nullptr;
-  double uv_lipschitz = 0;
+  const std::vector<UvBox>* uv_boxes = nullptr;
+  const std::vector<ChartStretch>* uv_stretch = nullptr;  // per triangle id: its chart's
 };
 
 struct CollapseEvaluation {
@@ -71,9 +72,9 @@ struct CollapseEvaluation {
   int moved = -1;                     // §5.4: 0 (a) or 1 (b) slid along the border, or −1
   Vec2 moved_to;                      // its planar image
   // §6 (with attributes): g's corner values in each new triangle (layout.dim each); with UVs, each
-  // new triangle's δ and the texture bound max_j (box bound_j + uv_lipschitz · δ_j).
+  // new triangle's UV box and the texture bound max_j (box bound_j + reach of its UV box).
   std::vector<double> corner_values;
-  std::vector<double> new_uv_delta;
+  std::vector<UvBox> new_uv_boxes;
   double texture_bound = 0;
   double incremental = 0;             // max deviation between the old and new neighbourhoods
   double bound = 0;                   // largest box bound among the new triangles

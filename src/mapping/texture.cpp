@@ -115,11 +115,11 @@ bool new_corner_values(const AttributeView& v, const EdgeNeighborhood& nb, const
   return true;
 }
 
-void propagate_uv_deltas(const AttributeView& v, const EdgeNeighborhood& nb, const std::vector<int>& sector,
-                         const Vec2* q, Vec2 p, const std::vector<CellPoint>& points, const std::vector<double>& g_values,
-                         std::vector<double>& new_delta) {
+void propagate_uv_boxes(const AttributeView& v, const EdgeNeighborhood& nb, const std::vector<int>& sector,
+                        const Vec2* q, Vec2 p, const std::vector<CellPoint>& points, const std::vector<double>& g_values,
+                        std::vector<UvBox>& new_boxes) {
   const int n = nb.new_count(), m = nb.ring_size();
-  new_delta.assign(n, 0.0);
+  new_boxes.assign(n, UvBox{{1e300, 1e300}, {-1e300, -1e300}});
   thread_local std::vector<int> slot;
   slot.resize(n);
   double uv_size = 0;
@@ -140,37 +140,64 @@ void propagate_uv_deltas(const AttributeView& v, const EdgeNeighborhood& nb, con
       for (uint64_t om = cp.old_mask; om; om &= om - 1) {
         const int k = __builtin_ctzll(om);
         if (sector[k] != sector[slot[j]]) continue;  // they meet only on the seam line
-        const double d = length(un - old_uv(v, nb, k, q, cp.where)) + (*v.uv_delta)[nb.old_tri_ids[k]];
-        new_delta[j] = std::max(new_delta[j], d);
+        const Vec2 off = old_uv(v, nb, k, q, cp.where) - un;
+        const UvBox& o = (*v.uv_boxes)[nb.old_tri_ids[k]];
+        UvBox& b = new_boxes[j];
+        b.lo = {std::min(b.lo.x, o.lo.x + off.x), std::min(b.lo.y, o.lo.y + off.y)};
+        b.hi = {std::max(b.hi.x, o.hi.x + off.x), std::max(b.hi.y, o.hi.y + off.y)};
       }
     }
   }
   // Rounding of the barycentric evaluations (as for the boxes, mapping/tolerances.h), relative
   // to the size of the UVs involved.
-  for (double& d : new_delta) d += kRelativeSlack * (uv_size + 1e-300);
+  const double slack = kRelativeSlack * (uv_size + 1e-300);
+  for (UvBox& b : new_boxes) b.lo = b.lo - Vec2{slack, slack}, b.hi = b.hi + Vec2{slack, slack};
 }
 
-double uv_to_surface_lipschitz(const Mesh& mesh) {
-  if (!mesh.has_uvs()) return 0;
-  double worst = 0;
-  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+namespace {
+
+ChartStretch triangle_stretch(const Mesh& mesh, size_t t) {
     const Tri& v = mesh.triangles[t];
     const Tri& u = mesh.uv_triangles[t];
     const Vec3 e1 = mesh.positions[v[1]] - mesh.positions[v[0]], e2 = mesh.positions[v[2]] - mesh.positions[v[0]];
     const Vec2 f1 = mesh.uvs[u[1]] - mesh.uvs[u[0]], f2 = mesh.uvs[u[2]] - mesh.uvs[u[0]];
     const double det = cross(f1, f2);
-    if (length(cross(e1, e2)) == 0) continue;  // no surface: nothing to reach
-    if (!(std::fabs(det) > 0)) return std::numeric_limits<double>::infinity();
-    // J = [e1 e2]·[f1 f2]⁻¹ (3×2); its largest singular value is sqrt of the largest
-    // eigenvalue of JᵀJ.
+    if (length(cross(e1, e2)) == 0) return {};  // no surface: nothing to reach
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    if (!(std::fabs(det) > 0)) return {inf, inf, inf};
+    // J = [e1 e2]·[f1 f2]⁻¹ (3×2), columns c0, c1; JᵀJ = [[c0·c0, c0·c1], [c0·c1, c1·c1]].
     const double i00 = f2.y / det, i01 = -f2.x / det, i10 = -f1.y / det, i11 = f1.x / det;
     const Vec3 c0 = i00 * e1 + i10 * e2, c1 = i01 * e1 + i11 * e2;
-    const double a = dot(c0, c0), b = dot(c0, c1), d = dot(c1, c1);
-    const double lmax = 0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b);
-    // Rounding of this computation: a relative 1e-12 margin is far above it.
-    worst = std::max(worst, std::sqrt(lmax) * (1 + 1e-12));
+    // Rounding of these products: a relative 1e-12 margin is far above it.
+    const double grow = 1 + 1e-12;
+    return {dot(c0, c0) * grow, std::fabs(dot(c0, c1)) * grow, dot(c1, c1) * grow};
+}
+
+}  // namespace
+
+std::vector<ChartStretch> chart_stretch(const Mesh& mesh, const Connectivity& c) {
+  const size_t n = mesh.triangles.size();
+  if (!mesh.has_uvs()) return std::vector<ChartStretch>(n);
+  std::vector<uint32_t> parent(n);
+  for (uint32_t t = 0; t < n; ++t) parent[t] = t;
+  auto find = [&parent](uint32_t t) {
+    while (parent[t] != t) t = parent[t] = parent[parent[t]];
+    return t;
+  };
+  auto uv = [&mesh](uint32_t h) { return mesh.uvs[mesh.uv_triangles[h / 3][h % 3]]; };
+  for (uint32_t h = 0; h < c.twin.size(); ++h) {
+    const uint32_t o = c.twin[h];
+    if (o == kNone || !(uv(h) == uv(next_he(o))) || !(uv(next_he(h)) == uv(o))) continue;
+    parent[find(tri_of(h))] = find(tri_of(o));
   }
-  return worst;
+  std::vector<ChartStretch> chart(n), out(n);
+  for (uint32_t t = 0; t < n; ++t) {
+    const ChartStretch s = triangle_stretch(mesh, t);
+    ChartStretch& m = chart[find(t)];
+    m = {std::max(m.A, s.A), std::max(m.B, s.B), std::max(m.D, s.D)};
+  }
+  for (uint32_t t = 0; t < n; ++t) out[t] = chart[find(t)];
+  return out;
 }
 
 }  // namespace boundlod

@@ -9,13 +9,17 @@
 // side meets a new triangle of the other only on the seam line, where each side has its own
 // attribute values. New triangle j inherits the sector of the old triangle whose slot it keeps.
 //
-// UV discrepancy δ(T) of a triangle T of the current mesh: for every point q of T,
-// |uv_T(q) − uv_orig(o(q))| ≤ δ(T), o the composed mapping onto the original surface (taking, on a
-// seam, the original's values on q's side). Across a collapse, inside one overlay cell both UV
-// fields are affine, so over each cell's vertices
-//     δ(new j) ≥ |uv_new_j(x) − uv_old_k(x)| + δ(old k)        for k, j of the same sector.
+// UV discrepancy box B(T) of a triangle T of the current mesh, exactly like the geometric boxes
+// of §5.3 but in UV space: for every point q of T, uv_orig(o(q)) − uv_T(q) ∈ B(T), o the composed
+// mapping onto the original surface (taking, on a seam, the original's values on q's side).
+// Across a collapse, inside one overlay cell both UV fields are affine, so it suffices that at
+// each cell vertex x, for k, j of the same sector,
+//     B(new j) ⊇ B(old k) + (uv_old_k(x) − uv_new_j(x)).
+// δ(T), the farthest corner of B(T), bounds |uv_T(q) − uv_orig(o(q))|.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -25,11 +29,19 @@
 
 namespace boundlod {
 
+struct UvBox {
+  Vec2 lo{0, 0}, hi{0, 0};  // the input's own UVs: no discrepancy
+  double farthest_corner() const {
+    const double x = std::max(-lo.x, hi.x), y = std::max(-lo.y, hi.y);
+    return std::sqrt(x * x + y * y);
+  }
+};
+
 struct AttributeView {
   const Connectivity* conn = nullptr;
   const CornerAttributes* attributes = nullptr;
   const SeamState* seams = nullptr;
-  const std::vector<double>* uv_delta = nullptr;  // per triangle id, when attributes carry UVs
+  const std::vector<UvBox>* uv_boxes = nullptr;  // per triangle id, when attributes carry UVs
 };
 
 // Sector id per old triangle (indices into nb.old_tris), 0 … count − 1.
@@ -45,13 +57,31 @@ int slot_of_new(const EdgeNeighborhood& nb, int j);
 bool new_corner_values(const AttributeView& v, const EdgeNeighborhood& nb, const std::vector<int>& sector, int fixed,
                        const Vec2* q, Vec2 p, const std::vector<CellPoint>& points, std::vector<double>& out);
 
-// δ of each new triangle (see above), grown by a rounding slack relative to the UVs' size.
-void propagate_uv_deltas(const AttributeView& v, const EdgeNeighborhood& nb, const std::vector<int>& sector,
-                         const Vec2* q, Vec2 p, const std::vector<CellPoint>& points, const std::vector<double>& g_values,
-                         std::vector<double>& new_delta);
+// The UV box of each new triangle (see above), grown by a rounding slack relative to the UVs'
+// size on every side.
+void propagate_uv_boxes(const AttributeView& v, const EdgeNeighborhood& nb, const std::vector<int>& sector,
+                        const Vec2* q, Vec2 p, const std::vector<CellPoint>& points, const std::vector<double>& g_values,
+                        std::vector<UvBox>& new_boxes);
 
-// Largest singular value of the UV → 3D map over the triangles of `mesh` (its UV → surface
-// Lipschitz constant inside a chart); +infinity if a triangle with area has a degenerate UV image.
-double uv_to_surface_lipschitz(const Mesh& mesh);
+// How far a UV offset can reach on the surface inside one UV chart (triangles joined across edges
+// whose two sides have equal UVs). With J_t the UV → 3D Jacobian of triangle t and
+// JᵀJ = [[a, b], [b, d]], the chart keeps A = max a, B = max |b|, D = max d; then for every
+// triangle t of the chart and every offset c with |c.x| ≤ X, |c.y| ≤ Y,
+//     |J_t c|² = a c.x² + 2 b c.x c.y + d c.y² ≤ A X² + 2 B X Y + D Y².
+// Along a UV segment inside the chart, the surface path has length ≤ that reach (per unit of
+// the segment's extents), which is what the texture bound needs. Infinite when a triangle with
+// area has a degenerate UV image.
+struct ChartStretch {
+  double A = 0, B = 0, D = 0;
+  double reach(const UvBox& box) const {
+    const double x = std::max(-box.lo.x, box.hi.x), y = std::max(-box.lo.y, box.hi.y);
+    // (1 + 1e-12): the rounding of this evaluation and of A, B, D.
+    return std::sqrt(A * x * x + 2 * B * x * y + D * y * y) * (1 + 1e-12);
+  }
+  double lipschitz() const { return std::sqrt(0.5 * (A + D) + std::sqrt(0.25 * (A - D) * (A - D) + B * B)); }
+};
+
+// Per triangle of `mesh` (connectivity triangle t = mesh triangle t): its chart's stretch.
+std::vector<ChartStretch> chart_stretch(const Mesh& mesh, const Connectivity& c);
 
 }  // namespace boundlod

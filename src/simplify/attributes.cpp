@@ -11,8 +11,8 @@ AttributeState::AttributeState(const Mesh& mesh, const Connectivity& conn, const
   if (!active()) return;
   seams_ = classify_seams(conn, corners_);
   if (has_uvs()) {
-    uv_delta_.assign(mesh.triangles.size(), 0.0);  // the input's own UVs: no discrepancy
-    lipschitz_ = uv_to_surface_lipschitz(mesh);
+    uv_boxes_.assign(mesh.triangles.size(), UvBox{});  // the input's own UVs: no discrepancy
+    stretch_ = chart_stretch(mesh, conn);
   }
 }
 
@@ -20,7 +20,7 @@ void AttributeState::fill(MeshView& view) const {
   if (!active()) return;
   view.attributes = &corners_;
   view.seams = &seams_;
-  if (has_uvs()) view.uv_delta = &uv_delta_, view.uv_lipschitz = lipschitz_;
+  if (has_uvs()) view.uv_boxes = &uv_boxes_, view.uv_stretch = &stretch_;
 }
 
 void AttributeState::apply(const Connectivity& conn, const CollapseEvaluation& ev, uint32_t kept, ProgressiveMesh& pm) {
@@ -33,7 +33,7 @@ void AttributeState::apply(const Connectivity& conn, const CollapseEvaluation& e
     while (conn.he_vertex[corner] != kept) ++corner;
     const double* v = ev.corner_values.data() + j * static_cast<size_t>(l.dim);
     std::copy(v, v + l.dim, corners_.at(corner));
-    if (has_uvs()) uv_delta_[t] = ev.new_uv_delta[j];
+    if (has_uvs()) uv_boxes_[t] = ev.new_uv_boxes[j];
     CornerUpdate u{corner, {}, {}, {}};
     if (l.uv >= 0) u.uv = {v[l.uv], v[l.uv + 1]};
     if (l.normal >= 0) u.normal = {v[l.normal], v[l.normal + 1], v[l.normal + 2]};

@@ -3,6 +3,7 @@
 // recorded in the progressive mesh.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "boundlod/simplify.h"
@@ -19,6 +20,11 @@ class AttributeState {
   bool active() const { return !corners_.layout.empty(); }
   bool has_uvs() const { return corners_.layout.uv >= 0; }
   const SeamState& seams() const { return seams_; }
+  double lipschitz() const {
+    double l = 0;
+    for (const ChartStretch& s : stretch_) l = std::max(l, s.lipschitz());
+    return l;
+  }
   // Fills the attribute fields of the evaluator's view (nothing when inactive).
   void fill(MeshView& view) const;
   // After collapse_edge(conn, ev.collapse_he) kept `kept`: writes g's corner values, δ, the
@@ -28,8 +34,8 @@ class AttributeState {
  private:
   CornerAttributes corners_;
   SeamState seams_;
-  std::vector<double> uv_delta_;  // per triangle id
-  double lipschitz_ = 0;
+  std::vector<UvBox> uv_boxes_;       // per triangle id
+  std::vector<ChartStretch> stretch_;  // per triangle id: its chart's UV → surface stretch
 };
 
 }  // namespace boundlod

@@ -202,6 +202,7 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
   result.triangles = conn_.alive_triangles;
   result.bound = bound_;
   result.texture_bound = texture_bound_;
+  result.uv_lipschitz = attrs_.lipschitz();
   result.evaluations = evaluations_;
   result.collapses = result.pm.collapses.size();
   return result;

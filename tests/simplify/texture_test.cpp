@@ -158,9 +158,9 @@ LevelFigures check_textured_level(const char* name, const Mesh& input, double fr
   EXPECT_TRUE(std::isfinite(r.texture_bound));
   std::printf(
       "%-6s %5.1f%%  %5u tris  bound %.4g  measured %.4g | texture bound %.4g  measured %.4g (%zu samples, %zu "
-      "outside the charts, %zu in overlapping UVs) | seams locked: %u tris, bound %.4g\n",
+      "outside the charts, %zu in overlapping UVs, L %.4g) | seams locked: %u tris, bound %.4g\n",
       name, 100 * fraction, r.triangles, r.bound, h.hausdorff, r.texture_bound, tc.worst, tc.samples, tc.outside,
-      tc.overlapping, locked.triangles, locked.bound);
+      tc.overlapping, r.uv_lipschitz, locked.triangles, locked.bound);
   // Locked seams either stop early or end with a larger bound.
   EXPECT_TRUE(locked.triangles > r.triangles || r.bound < locked.bound) << name;
   return {r.triangles, r.bound, h.hausdorff, r.texture_bound, tc.worst, locked.bound};
