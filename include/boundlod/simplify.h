@@ -101,6 +101,15 @@ size_t steps_for_triangles(const ProgressiveMesh& pm, uint32_t triangles);
 double bound_after(const ProgressiveMesh& pm, size_t steps);
 double texture_bound_after(const ProgressiveMesh& pm, size_t steps);
 
+// §6, normals. Sets the mesh's per-corner normals from its geometry: around each vertex, the
+// corners joined across edges whose dihedral angle is at most `crease_degrees` share one normal
+// (area- and angle-weighted average of their faces'); sharper edges become normal seams, which
+// simplify() with keep_normals keeps as shared borders.
+void set_crease_normals(Mesh& mesh, double crease_degrees = 60);
+// Recomputes an LOD's normals from its own faces, keeping its smoothing groups: corners of a
+// vertex that carry the same normal index share one (area- and angle-weighted) normal.
+void recompute_normals(Mesh& mesh);
+
 }  // namespace boundlod
 
 namespace boundlod {

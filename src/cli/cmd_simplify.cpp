@@ -19,10 +19,12 @@ namespace boundlod::cli {
 namespace {
 
 struct SimplifyArgs {
-  std::string input, output, error, strategy = "lazy";
+  std::string input, output, error, uv_error, strategy = "lazy";
   uint32_t triangles = 0;
   double ratio = 0;
-  bool json = false, paper_height = false, weld_parts = false, keep_uvs = false;
+  bool json = false, paper_height = false, weld_parts = false, keep_uvs = false, keep_normals = false,
+       keep_colors = false;
+  double crease = -1;  // degrees; < 0: the input's own normals (60 when it has none)
   int threads = 0;
 };
 
@@ -39,7 +41,14 @@ void run(const SimplifyArgs& args) {
   if (args.ratio > 0) options.target_triangles = static_cast<uint32_t>(std::floor(args.ratio * input_triangles));
   options.strategy = args.strategy == "complete" ? Strategy::Complete : Strategy::Lazy;
   options.paper_height = args.paper_height;
-  options.keep_uvs = args.keep_uvs;
+  options.keep_uvs = args.keep_uvs || !args.uv_error.empty();
+  options.keep_normals = args.keep_normals;
+  options.keep_colors = args.keep_colors;
+  if (!args.uv_error.empty())
+    options.max_texture_error = error_in_units(parse_error_spec(args.uv_error, "--uv-error"), diagonal);
+  if (args.keep_normals)
+    for (Part& p : scene.parts)
+      if (args.crease >= 0 || !p.mesh.has_normals()) set_crease_normals(p.mesh, args.crease >= 0 ? args.crease : 60);
 
   auto t0 = std::chrono::steady_clock::now();
   SceneSimplifyResult r = simplify_scene(scene, options, args.threads);
@@ -53,6 +62,7 @@ void run(const SimplifyArgs& args) {
   for (size_t k = 0; k < scene.parts.size(); ++k) {
     Part part = scene.parts[k];
     part.mesh = extract_steps(r.parts[k].pm, r.parts[k].pm.collapses.size());
+    if (args.keep_normals) recompute_normals(part.mesh);
     part.transform = Part{}.transform;  // read_scene applied it to the positions
     triangles += r.parts[k].triangles;
     evaluations += r.parts[k].evaluations;
@@ -64,6 +74,16 @@ void run(const SimplifyArgs& args) {
   WriteReport written = write_scene(args.output, out);
   // The file holds float32 positions: the rounding is part of the distance to the input.
   const double bound = r.bound + written.max_rounding;
+  // The texture bound likewise: positions and UVs are written as float32.
+  double texture_bound = 0, uv_rounding = 0, lipschitz = 0;
+  for (size_t k = 0; k < r.parts.size(); ++k) {
+    texture_bound = std::max(texture_bound, r.parts[k].texture_bound);
+    lipschitz = std::max(lipschitz, r.parts[k].uv_lipschitz);
+    for (const Vec2& u : out.parts[k].mesh.uvs)
+      uv_rounding = std::max(uv_rounding, length(Vec2{u.x - static_cast<float>(u.x), u.y - static_cast<float>(u.y)}));
+  }
+  const bool textured = options.keep_uvs && lipschitz > 0;
+  texture_bound += written.max_rounding + lipschitz * uv_rounding * (1 + 1e-9);
   const double relative = diagonal > 0 ? bound / diagonal : 0;
   if (args.json) {
     nlohmann::ordered_json parts = nlohmann::ordered_json::array();
@@ -78,12 +98,14 @@ void run(const SimplifyArgs& args) {
                              {"bbox_diagonal", diagonal},          {"stop_reason", stop_reason_name(stop)},
                              {"seconds", seconds},                 {"evaluations", evaluations},
                              {"collapses", collapses},             {"output", args.output},
+                             {"texture_bound", textured ? nlohmann::ordered_json(texture_bound) : nlohmann::ordered_json()},
                              {"parts", parts}};
     fmt::print("{}\n", j.dump(2));
   } else {
     fmt::print("{} -> {}: {} -> {} triangles in {:.3f} s ({} part{})\n", args.input, args.output, input_triangles,
                triangles, seconds, scene.parts.size(), scene.parts.size() == 1 ? "" : "s");
     fmt::print("guaranteed bound {:.6g} ({:.4g}% of the bbox diagonal {:.6g})\n", bound, 100 * relative, diagonal);
+    if (textured) fmt::print("texture bound {:.6g} (see docs/textures.md for what it covers)\n", texture_bound);
     fmt::print("stopped: {} ({} collapses, {} evaluations)\n", stop_reason_name(stop), collapses, evaluations);
   }
 }
@@ -104,7 +126,14 @@ void add_simplify_command(CLI::App& app, Context& ctx) {
       ->check(CLI::IsMember({"lazy", "complete"}));
   cmd->add_flag("--paper-height", args.paper_height, "Place vertices by the paper's incremental rule (§5.2)");
   cmd->add_flag("--keep-uvs", args.keep_uvs,
-                "Carry texture coordinates through the mapping (UV-seam vertices are kept fixed)");
+                "Carry texture coordinates through the mapping (UV seams simplified as shared borders)");
+  cmd->add_option("--uv-error", args.uv_error,
+                  "Largest allowed texture bound (implies --keep-uvs): model units, or a % of the bbox diagonal");
+  cmd->add_flag("--keep-normals", args.keep_normals,
+                "Keep normals: creases stay seams, output normals recomputed from the LOD");
+  cmd->add_option("--crease", args.crease, "With --keep-normals: recompute the input's normals, creases over DEG")
+      ->check(CLI::Range(0.0, 180.0));
+  cmd->add_flag("--keep-colors", args.keep_colors, "Carry per-corner colours through the mapping");
   cmd->add_flag("--weld-parts", args.weld_parts, "Merge parts that share vertex positions into one surface first");
   cmd->add_option("--threads", args.threads, "Threads for simplifying parts in parallel (0 = all cores)")
       ->check(CLI::Range(0, 1024));

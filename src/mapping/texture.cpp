@@ -157,20 +157,20 @@ void propagate_uv_boxes(const AttributeView& v, const EdgeNeighborhood& nb, cons
 namespace {
 
 ChartStretch triangle_stretch(const Mesh& mesh, size_t t) {
-    const Tri& v = mesh.triangles[t];
-    const Tri& u = mesh.uv_triangles[t];
-    const Vec3 e1 = mesh.positions[v[1]] - mesh.positions[v[0]], e2 = mesh.positions[v[2]] - mesh.positions[v[0]];
-    const Vec2 f1 = mesh.uvs[u[1]] - mesh.uvs[u[0]], f2 = mesh.uvs[u[2]] - mesh.uvs[u[0]];
-    const double det = cross(f1, f2);
-    if (length(cross(e1, e2)) == 0) return {};  // no surface: nothing to reach
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    if (!(std::fabs(det) > 0)) return {inf, inf, inf};
-    // J = [e1 e2]·[f1 f2]⁻¹ (3×2), columns c0, c1; JᵀJ = [[c0·c0, c0·c1], [c0·c1, c1·c1]].
-    const double i00 = f2.y / det, i01 = -f2.x / det, i10 = -f1.y / det, i11 = f1.x / det;
-    const Vec3 c0 = i00 * e1 + i10 * e2, c1 = i01 * e1 + i11 * e2;
-    // Rounding of these products: a relative 1e-12 margin is far above it.
-    const double grow = 1 + 1e-12;
-    return {dot(c0, c0) * grow, std::fabs(dot(c0, c1)) * grow, dot(c1, c1) * grow};
+  const Tri& v = mesh.triangles[t];
+  const Tri& u = mesh.uv_triangles[t];
+  const Vec3 e1 = mesh.positions[v[1]] - mesh.positions[v[0]], e2 = mesh.positions[v[2]] - mesh.positions[v[0]];
+  const Vec2 f1 = mesh.uvs[u[1]] - mesh.uvs[u[0]], f2 = mesh.uvs[u[2]] - mesh.uvs[u[0]];
+  const double det = cross(f1, f2);
+  if (length(cross(e1, e2)) == 0) return {};  // no surface: nothing to reach
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (!(std::fabs(det) > 0)) return {inf, inf, inf};
+  // J = [e1 e2]·[f1 f2]⁻¹ (3×2), columns c0, c1; JᵀJ = [[c0·c0, c0·c1], [c0·c1, c1·c1]].
+  const double i00 = f2.y / det, i01 = -f2.x / det, i10 = -f1.y / det, i11 = f1.x / det;
+  const Vec3 c0 = i00 * e1 + i10 * e2, c1 = i01 * e1 + i11 * e2;
+  // Rounding of these products: a relative 1e-12 margin is far above it.
+  const double grow = 1 + 1e-12;
+  return {dot(c0, c0) * grow, std::fabs(dot(c0, c1)) * grow, dot(c1, c1) * grow};
 }
 
 }  // namespace

@@ -209,3 +209,53 @@ TEST(Textures, ExtractedLevelsCarryTheCornerUpdates) {
 
 }  // namespace
 }  // namespace boundlod
+
+namespace boundlod {
+namespace {
+
+TEST(Normals, CreaseEdgesSplitTheNormals) {
+  // Two triangles folded along the edge (0, 1): flat → one normal per vertex; folded by 90° → the
+  // edge is a crease at 60° and its two vertices get one normal per side.
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}};
+  m.triangles = {{0, 1, 2}, {1, 0, 3}};
+  set_crease_normals(m, 60);
+  EXPECT_EQ(m.normals.size(), 4u);
+  m.positions[3] = {0.5, 0, 1};
+  set_crease_normals(m, 60);
+  EXPECT_EQ(m.normals.size(), 6u);
+  set_crease_normals(m, 120);
+  EXPECT_EQ(m.normals.size(), 4u);
+}
+
+TEST(Normals, NormalsAndColoursFollowTheMapping) {
+  Mesh torus = make_wrinkled_torus(30);
+  set_crease_normals(torus, 60);
+  // Colours from the UVs: their seams are the UV seams.
+  for (const Vec2& u : torus.uvs) torus.colors.push_back({u.x, u.y, 0.5, 1});
+  torus.color_triangles = torus.uv_triangles;
+  SimplifyResult r = simplify(torus, {.target_triangles = 180, .heavy_checks = true, .keep_uvs = true,
+                                      .keep_normals = true, .keep_colors = true});
+  Mesh lod = extract_steps(r.pm, r.pm.collapses.size());
+  ASSERT_TRUE(lod.has_normals() && lod.has_colors());
+  EXPECT_LE(lod.triangles.size(), 180u);
+  recompute_normals(lod);
+  for (const Vec3& n : lod.normals) EXPECT_NEAR(length(n), 1.0, 1e-12);
+  for (const Vec4& c : lod.colors) {
+    EXPECT_GE(std::min({c.x, c.y}), 0.0);
+    EXPECT_LE(std::max({c.x, c.y}), 1.0);
+  }
+  // Recomputed normals point outwards: away from the tube's centre circle.
+  for (size_t t = 0; t < lod.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 p = lod.positions[lod.triangles[t][k]];
+      const double rxy = std::hypot(p.x, p.y);
+      const Vec3 centre{p.x / rxy, p.y / rxy, 0};
+      EXPECT_GT(dot(lod.normals[lod.normal_triangles[t][k]], p - centre), 0.0);
+    }
+  expect_welded(lod, torus, "torus(30) with normals and colours");
+  EXPECT_LE(measure_hausdorff(lod, torus, {.sampling = {.samples = 100000}}).hausdorff, r.bound);
+}
+
+}  // namespace
+}  // namespace boundlod
