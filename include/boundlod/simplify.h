@@ -109,6 +109,10 @@ void set_crease_normals(Mesh& mesh, double crease_degrees = 60);
 // Recomputes an LOD's normals from its own faces, keeping its smoothing groups: corners of a
 // vertex that carry the same normal index share one (area- and angle-weighted) normal.
 void recompute_normals(Mesh& mesh);
+// What `lod` and `pm` do with an input's attributes: UVs and colours carried as they are, normals
+// replaced by crease normals (set_crease_normals, creases over 60°) and carried. Adjusts `mesh`
+// and sets the keep_* flags of `options`.
+void keep_all_attributes(Mesh& mesh, SimplifyOptions& options);
 
 }  // namespace boundlod
 

@@ -163,7 +163,9 @@ void run(const LodArgs& args) {
     }
     ProgressiveMesh pm;
     if (n > 0) {
-      SimplifyResult r = simplify(part.mesh, so);
+      Mesh mesh = part.mesh;
+      keep_all_attributes(mesh, so);  // §6: every level keeps UVs, normals, colours, material
+      SimplifyResult r = simplify(mesh, so);
       notes[i] = fmt::format("{}: {} -> {} triangles, bound {:.6g}, {} ({} collapses, {} evaluations) in {:.2f} s",
                              part.name, n, r.triangles, r.bound, stop_reason_name(r.stop), r.collapses, r.evaluations,
                              std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());

@@ -40,7 +40,10 @@ void run(const PmArgs& args) {
       out.pm.base = part.mesh;
       out.pm.triangles_after = {0};
     } else {
-      out.pm = simplify(part.mesh, {.target_triangles = args.triangles, .max_error = args.error}).pm;
+      SimplifyOptions so{.target_triangles = args.triangles, .max_error = args.error};
+      Mesh mesh = part.mesh;
+      keep_all_attributes(mesh, so);  // §6: the file stores them (docs/blpm.md, version 2)
+      out.pm = simplify(mesh, so).pm;
     }
     bar.advance(1, part.name);
   });

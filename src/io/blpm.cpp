@@ -17,7 +17,7 @@ namespace boundlod::detail {
 namespace {
 
 constexpr char kMagic[4] = {'B', 'L', 'P', 'M'};
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;  // 2 adds the attribute block (docs/blpm.md); 1 is still read
 constexpr size_t kHeaderBytes = 32;
 // name length + material length + transform + the four counts + triangles_after[0]
 constexpr uint64_t kMinPartBytes = 4 + 4 + 16 * 8 + 4 * 4 + 4;
@@ -93,6 +93,42 @@ class Reader {
   const std::string& name_;
 };
 
+// Version 2's attribute block (§6): which channels, the base mesh's per-corner attributes, every
+// collapse's texture bound, and the corner updates.
+enum : uint32_t { kHasUv = 1, kHasNormal = 2, kHasColor = 4 };
+
+uint32_t channel_flags(const Mesh& m) {
+  return (m.has_uvs() ? uint32_t{kHasUv} : 0u) | (m.has_normals() ? uint32_t{kHasNormal} : 0u) |
+         (m.has_colors() ? uint32_t{kHasColor} : 0u);
+}
+
+template <class V>
+void encode_channel(Writer& w, const std::vector<V>& values, const std::vector<Tri>& tris, int dim) {
+  w.u32(static_cast<uint32_t>(values.size()));
+  for (const V& v : values)
+    for (int i = 0; i < dim; ++i) w.f64(reinterpret_cast<const double*>(&v)[i]);
+  for (const Tri& t : tris) w.u32(t[0]), w.u32(t[1]), w.u32(t[2]);
+}
+
+void encode_attributes(Writer& w, const ProgressiveMesh& pm) {
+  const uint32_t flags = channel_flags(pm.base);
+  w.u32(flags);
+  if (flags & kHasUv) encode_channel(w, pm.base.uvs, pm.base.uv_triangles, 2);
+  if (flags & kHasNormal) encode_channel(w, pm.base.normals, pm.base.normal_triangles, 3);
+  if (flags & kHasColor) encode_channel(w, pm.base.colors, pm.base.color_triangles, 4);
+  for (const CollapseRecord& c : pm.collapses) w.f64(c.texture_bound);
+  const bool updates = flags != 0 && pm.corner_begin.size() == pm.collapses.size() + 1;
+  w.u32(updates ? static_cast<uint32_t>(pm.corner_updates.size()) : 0);
+  if (!updates) return;
+  for (uint32_t b : pm.corner_begin) w.u32(b);
+  for (const CornerUpdate& u : pm.corner_updates) {
+    w.u32(u.corner);
+    if (flags & kHasUv) w.f64(u.uv.x), w.f64(u.uv.y);
+    if (flags & kHasNormal) w.f64(u.normal.x), w.f64(u.normal.y), w.f64(u.normal.z);
+    if (flags & kHasColor) w.f64(u.color.x), w.f64(u.color.y), w.f64(u.color.z), w.f64(u.color.w);
+  }
+}
+
 void encode_part(Writer& w, const PmPart& part) {
   const ProgressiveMesh& pm = part.pm;
   w.text(part.name);
@@ -111,9 +147,70 @@ void encode_part(Writer& w, const PmPart& part) {
     w.f64(c.bound);
   }
   for (uint32_t t : pm.triangles_after) w.u32(t);
+  encode_attributes(w, pm);
 }
 
-PmPart decode_part(Reader& r, size_t index) {
+template <class V>
+void decode_channel(Reader& r, std::vector<V>& values, std::vector<Tri>& tris, int dim, size_t triangles,
+                    const std::string& label) {
+  const uint32_t n = r.u32();
+  r.need(n, 8 * static_cast<uint64_t>(dim), "attribute values");
+  values.resize(n);
+  for (V& v : values)
+    for (int i = 0; i < dim; ++i) reinterpret_cast<double*>(&v)[i] = r.finite();
+  r.need(triangles, 12, "attribute triangles");
+  tris.resize(triangles);
+  for (Tri& t : tris)
+    for (uint32_t& i : t) {
+      const size_t at = r.offset();
+      i = r.u32();
+      if (i >= n) r.fail(at, label + ": attribute index " + std::to_string(i) + " of " + std::to_string(n));
+    }
+}
+
+void decode_attributes(Reader& r, ProgressiveMesh& pm, const std::string& label) {
+  const size_t flags_at = r.offset();
+  const uint32_t flags = r.u32();
+  if (flags & ~uint32_t{7}) r.fail(flags_at, label + ": unknown attribute flags " + std::to_string(flags));
+  const size_t triangles = pm.base.triangles.size();
+  if (flags & kHasUv) decode_channel(r, pm.base.uvs, pm.base.uv_triangles, 2, triangles, label);
+  if (flags & kHasNormal) decode_channel(r, pm.base.normals, pm.base.normal_triangles, 3, triangles, label);
+  if (flags & kHasColor) decode_channel(r, pm.base.colors, pm.base.color_triangles, 4, triangles, label);
+  r.need(pm.collapses.size(), 8, "texture bounds");
+  double previous = 0;
+  for (CollapseRecord& c : pm.collapses) {
+    const size_t at = r.offset();
+    c.texture_bound = r.finite();
+    if (c.texture_bound < previous) r.fail(at, label + ": texture bounds never decrease");
+    previous = c.texture_bound;
+  }
+  const uint32_t updates = r.u32();
+  if (updates == 0) return;
+  if (flags == 0) r.fail(r.offset() - 4, label + ": corner updates without attributes");
+  const int dim = ((flags & kHasUv) ? 2 : 0) + ((flags & kHasNormal) ? 3 : 0) + ((flags & kHasColor) ? 4 : 0);
+  r.need(pm.collapses.size() + 1, 4, "corner update offsets");
+  pm.corner_begin.resize(pm.collapses.size() + 1);
+  for (size_t k = 0; k < pm.corner_begin.size(); ++k) {
+    const size_t at = r.offset();
+    pm.corner_begin[k] = r.u32();
+    const uint32_t lo = k == 0 ? 0 : pm.corner_begin[k - 1];
+    if (pm.corner_begin[k] < lo || pm.corner_begin[k] > updates || (k == 0 && lo != pm.corner_begin[0]) ||
+        (k + 1 == pm.corner_begin.size() && pm.corner_begin[k] != updates))
+      r.fail(at, label + ": corner update offsets out of order");
+  }
+  r.need(updates, 4 + 8 * static_cast<uint64_t>(dim), "corner updates");
+  pm.corner_updates.resize(updates);
+  for (CornerUpdate& u : pm.corner_updates) {
+    const size_t at = r.offset();
+    u = {r.u32(), {}, {}, {}};
+    if (u.corner >= 3 * triangles) r.fail(at, label + ": corner " + std::to_string(u.corner) + " out of range");
+    if (flags & kHasUv) u.uv = {r.finite(), r.finite()};
+    if (flags & kHasNormal) u.normal = {r.finite(), r.finite(), r.finite()};
+    if (flags & kHasColor) u.color = {r.finite(), r.finite(), r.finite(), r.finite()};
+  }
+}
+
+PmPart decode_part(Reader& r, size_t index, uint32_t version) {
   PmPart part;
   const std::string label = "part " + std::to_string(index);
   part.name = r.text("name bytes");
@@ -175,6 +272,7 @@ PmPart decode_part(Reader& r, size_t index) {
                      (k == 0 ? " differs from the base's " : " exceeds the previous ") + std::to_string(limit));
     pm.triangles_after[k] = t;
   }
+  if (version >= 2) decode_attributes(r, pm, label);
   return part;
 }
 
@@ -212,7 +310,8 @@ PmFile decode_blpm(std::string_view bytes, const std::string& name) {
   if (std::memcmp(bytes.data(), kMagic, 4) != 0) fail(0, "not a .blpm file (magic is not \"BLPM\")");
   Reader header(bytes, 4, name);
   const uint32_t version = header.u32();
-  if (version != kVersion) fail(4, "unsupported .blpm version " + std::to_string(version) + " (this reads 1)");
+  if (version != 1 && version != kVersion)
+    fail(4, "unsupported .blpm version " + std::to_string(version) + " (this reads 1 and 2)");
   const uint32_t parts = header.u32();
   if (header.u32() != 0) fail(12, "reserved flags are not 0");
   const uint64_t payload = header.u64();
@@ -228,7 +327,7 @@ PmFile decode_blpm(std::string_view bytes, const std::string& name) {
   PmFile file;
   file.parts.reserve(parts);
   Reader r(bytes, kHeaderBytes, name);
-  for (uint32_t i = 0; i < parts; ++i) file.parts.push_back(decode_part(r, i));
+  for (uint32_t i = 0; i < parts; ++i) file.parts.push_back(decode_part(r, i, version));
   if (r.left() != 0) fail(r.offset(), std::to_string(r.left()) + " bytes after the last part");
   return file;
 }

@@ -8,6 +8,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -42,20 +43,22 @@ Vertices build_vertices(const Mesh& m, double& max_rounding) {
     for (uint32_t v : t) normal[v] = normal[v] + n;
   }
   Vertices out;
-  std::unordered_map<uint64_t, uint32_t> ids;
-  ids.reserve(m.triangles.size() * 2);
+  // One glTF vertex per distinct (position, UV, normal) corner: seams split, positions shared.
+  std::map<std::array<uint32_t, 3>, uint32_t> ids;
+  const bool corner_normals = m.has_normals();
   for (size_t t = 0; t < m.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       const uint32_t p = m.triangles[t][static_cast<size_t>(k)];
       const uint32_t u = uv ? m.uv_triangles[t][static_cast<size_t>(k)] : 0;
-      const uint64_t key = (uint64_t{p} << 32) | u;
-      auto [it, fresh] = ids.try_emplace(key, static_cast<uint32_t>(out.count()));
+      const uint32_t nn = corner_normals ? m.normal_triangles[t][static_cast<size_t>(k)] : 0;
+      auto [it, fresh] = ids.try_emplace({p, u, nn}, static_cast<uint32_t>(out.count()));
       if (fresh) {
         const detail::FloatPoint f = detail::round_to_float(m.positions[p], max_rounding);
         out.positions.insert(out.positions.end(), {f.x, f.y, f.z});
-        const double len = length(normal[p]);
+        const Vec3 raw = corner_normals ? m.normals[nn] : normal[p];
+        const double len = length(raw);
         // A vertex whose triangles all have zero area has no direction; any unit vector is valid.
-        const Vec3 n = len > 0 ? (1 / len) * normal[p] : Vec3{0, 0, 1};
+        const Vec3 n = len > 0 ? (1 / len) * raw : Vec3{0, 0, 1};
         out.normals.insert(out.normals.end(), {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)});
         if (uv) {
           const Vec2 st = m.uvs[u];

@@ -6,6 +6,7 @@
 
 #include "boundlod/error.h"
 #include "boundlod/lod.h"
+#include "boundlod/simplify.h"
 #include "boundlod/stats.h"
 
 namespace boundlod {
@@ -35,6 +36,7 @@ LodLevel make_level(const ProgressiveMesh& pm, size_t steps) {
   LodLevel level;
   level.steps = steps;
   level.mesh = extract_steps(pm, steps);
+  recompute_normals(level.mesh);  // §6: from the level's own faces, keeping its creases
   level.triangles = static_cast<uint32_t>(level.mesh.triangles.size());
   level.bound = bound_after(pm, steps) + float_rounding(level.mesh);
   return level;

@@ -91,4 +91,13 @@ void recompute_normals(Mesh& m) {
   assign_group_normals(m, group, static_cast<uint32_t>(index.size()));
 }
 
+void keep_all_attributes(Mesh& mesh, SimplifyOptions& options) {
+  // Input normals can be faceted (every edge a seam, nothing would simplify): the creases of the
+  // geometry decide the seams instead, and the LOD's normals are recomputed from its faces.
+  if (mesh.has_normals()) set_crease_normals(mesh, 60);
+  options.keep_uvs = mesh.has_uvs();
+  options.keep_normals = mesh.has_normals();
+  options.keep_colors = mesh.has_colors();
+}
+
 }  // namespace boundlod

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "boundlod/error.h"
+#include "boundlod/generate.h"
+#include "boundlod/simplify.h"
 #include "boundlod/pm_file.h"
 #include "io/blpm.h"
 #include "lod/lod_test_util.h"
@@ -112,7 +114,7 @@ TEST(Blpm, HeaderProblemsNameTheirField) {
   std::string magic = good;
   magic[0] = 'X';
   std::string version = good;
-  version[4] = 2;
+  version[4] = 3;
   auto where = [](const std::string& bytes) {
     try {
       detail::decode_blpm(bytes, "t.blpm");
@@ -160,6 +162,36 @@ TEST(Blpm, Fnv1a64MatchesTheReferenceVectors) {
   EXPECT_EQ(detail::fnv1a64(""), 0xcbf29ce484222325ull);
   EXPECT_EQ(detail::fnv1a64("a"), 0xaf63dc4c8601ec8cull);
   EXPECT_EQ(detail::fnv1a64("foobar"), 0x85944171f73967e8ull);
+}
+
+// Version 2 stores the attributes (§6): a textured progressive mesh extracts the same UVs after a
+// round trip, and version-1 files (no attribute block) are still read.
+TEST(Blpm, Version2KeepsAttributesAndVersion1IsStillRead) {
+  PmFile f;
+  SimplifyResult r = simplify(make_wrinkled_torus(16), {.target_triangles = 80, .keep_uvs = true});
+  f.parts.push_back({"torus", "", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, r.pm});
+  const PmFile back = detail::decode_blpm(detail::encode_blpm(f), "t.blpm");
+  for (size_t k : {size_t{0}, r.pm.collapses.size() / 2, r.pm.collapses.size()}) {
+    const Mesh a = extract_steps(r.pm, k), b = extract_steps(back.parts[0].pm, k);
+    ASSERT_TRUE(b.has_uvs());
+    EXPECT_EQ(a.uv_triangles, b.uv_triangles);
+    ASSERT_EQ(a.uvs.size(), b.uvs.size());
+    for (size_t i = 0; i < a.uvs.size(); ++i) EXPECT_TRUE(a.uvs[i] == b.uvs[i]);
+    EXPECT_EQ(texture_bound_after(r.pm, k), texture_bound_after(back.parts[0].pm, k));
+  }
+  // A version-1 file: the same part without attributes, the attribute block cut off.
+  PmFile plain;
+  plain.parts.push_back({"torus", "", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, test::simplified_torus(16).pm});
+  std::string v2 = detail::encode_blpm(plain);
+  const size_t block = 4 + 8 * plain.parts[0].pm.collapses.size() + 4;
+  std::string v1 = v2.substr(0, v2.size() - block);
+  v1[4] = 1;
+  const uint64_t payload = v1.size() - 32, sum = detail::fnv1a64(std::string_view(v1).substr(32));
+  for (int i = 0; i < 8; ++i) v1[16 + i] = static_cast<char>((payload >> (8 * i)) & 0xff);
+  for (int i = 0; i < 8; ++i) v1[24 + i] = static_cast<char>((sum >> (8 * i)) & 0xff);
+  const PmFile old = detail::decode_blpm(v1, "v1.blpm");
+  EXPECT_EQ(old.parts[0].pm.collapses.size(), plain.parts[0].pm.collapses.size());
+  EXPECT_EQ(extract_steps(old.parts[0].pm, 10).triangles, extract_steps(plain.parts[0].pm, 10).triangles);
 }
 
 }  // namespace

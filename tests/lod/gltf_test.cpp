@@ -12,8 +12,10 @@
 #include <set>
 #include <sstream>
 
+#include "boundlod/generate.h"
 #include "boundlod/io.h"
 #include "boundlod/lod.h"
+#include "boundlod/simplify.h"
 #include "lod/lod_test_util.h"
 #include "support/models.h"
 
@@ -273,6 +275,62 @@ TEST(LodGlbValidator, BunnyChainHasNoErrorsOrWarnings) {
   ASSERT_EQ(s.parts[0].chain.levels.size(), 3u);
   write_lod_glb(dir / "bunny.glb", s);
   expect_valid({dir / "bunny.glb"}, dir);
+}
+
+// §6 / issue 7: every level of a textured chain keeps its UVs, normals and textured material.
+LodScene textured_chain(const Mesh& input, const std::string& material, const std::vector<Material>& materials,
+                        const std::filesystem::path& texture_dir, uint32_t levels) {
+  Mesh mesh = input;
+  SimplifyOptions so{.target_triangles = static_cast<uint32_t>(mesh.triangles.size() >> (levels - 1))};
+  keep_all_attributes(mesh, so);
+  const ProgressiveMesh pm = simplify(mesh, so).pm;
+  LodScene s;
+  s.parts.push_back({"part", material, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1},
+                     build_lod_chain(mesh, pm, {.levels = levels})});
+  s.materials = materials;
+  s.texture_dir = texture_dir;
+  return s;
+}
+
+void expect_textured_levels(const std::filesystem::path& glb, size_t levels) {
+  const tinygltf::Model m = load(glb);
+  ASSERT_EQ(m.meshes.size(), levels);
+  for (const tinygltf::Mesh& mesh : m.meshes) {
+    const tinygltf::Primitive& p = mesh.primitives[0];
+    EXPECT_EQ(p.attributes.count("TEXCOORD_0"), 1u) << mesh.name;
+    EXPECT_EQ(p.attributes.count("NORMAL"), 1u) << mesh.name;
+    EXPECT_EQ(m.materials[static_cast<size_t>(p.material)].pbrMetallicRoughness.baseColorTexture.index, 0) << mesh.name;
+  }
+}
+
+TEST(LodGlbValidator, TexturedTorusAndSpotChainsKeepTextureOnEveryLevel) {
+  const auto dir = test::temp_dir();
+  std::ofstream(dir / "checker.png", std::ios::binary).write(reinterpret_cast<const char*>(kPng), sizeof kPng);
+  Mesh torus = make_wrinkled_torus(30);
+  write_lod_glb(dir / "torus_tex.glb", textured_chain(torus, "skin", {{"skin", {1, 1, 1, 1}, "checker.png"}}, dir, 4));
+  expect_textured_levels(dir / "torus_tex.glb", 4);
+  const std::vector<std::filesystem::path> files{dir / "torus_tex.glb"};
+  if (auto spot = test::model_path("spot/spot_triangulated.obj")) {
+    const Scene scene = read_scene(*spot);
+    // The OBJ names no material file: its texture sits beside it.
+    const std::vector<Material> materials{{"spot", {1, 1, 1, 1}, "spot_texture.png"}};
+    write_lod_glb(dir / "spot.glb", textured_chain(scene.parts[0].mesh, "spot", materials, spot->parent_path(), 5));
+    expect_textured_levels(dir / "spot.glb", 5);
+    // spot_texture.png is embedded byte for byte; its colour-space chunk is the one warning the
+    // validator gives ("IMAGE_FEATURES_UNSUPPORTED"), about the image, not the glTF.
+    const Validation v = validate({dir / "spot.glb"}, dir);
+    ASSERT_EQ(v.reports.size(), 1u) << v.output;
+    EXPECT_EQ(v.reports[0]["errors"], 0) << v.reports[0].dump(1);
+    for (const auto& msg : v.reports[0]["messages"])
+      EXPECT_TRUE(msg["code"] == "UNSUPPORTED_EXTENSION" || msg["code"] == "UNUSED_OBJECT" ||
+                  msg["code"] == "IMAGE_FEATURES_UNSUPPORTED")
+          << msg.dump();
+    std::cout << "[validator] spot.glb: " << v.reports[0]["errors"] << " errors, " << v.reports[0]["warnings"]
+              << " warnings\n";
+  } else {
+    std::cout << "[skipped] spot not found in " << test::models_dir() << "\n";
+  }
+  expect_valid(files, dir);
 }
 
 }  // namespace
