@@ -19,6 +19,7 @@ namespace {
 struct DemoArgs {
   int resolution = 120;
   std::string out_dir = "boundlod-demo";
+  bool keep_uvs = false;  // §6: UVs through the mapping, seams as shared borders, texture bound
 };
 
 int run_demo(const DemoArgs& args) {
@@ -26,12 +27,13 @@ int run_demo(const DemoArgs& args) {
   const auto n = static_cast<uint32_t>(torus.triangles.size());
   fmt::print("wrinkled torus (the paper's §8 test shape): {} vertices, {} triangles\n", torus.positions.size(), n);
   auto t0 = std::chrono::steady_clock::now();
-  SimplifyResult r = simplify(torus, {.target_triangles = n / 256});
+  SimplifyResult r = simplify(torus, {.target_triangles = n / 256, .keep_uvs = args.keep_uvs});
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fmt::print("progressive mesh: {} collapses, {} evaluations in {:.2f} s\n\n", r.collapses, r.evaluations, seconds);
 
   std::filesystem::create_directories(args.out_dir);
-  fmt::print("{:>5} {:>9} {:>12} {:>12} {:>9}  {}\n", "level", "triangles", "bound", "measured", "bound ok", "file");
+  fmt::print("{:>5} {:>9} {:>12} {:>12} {:>9} {:>12}  {}\n", "level", "triangles", "bound", "measured", "bound ok",
+             args.keep_uvs ? "texture bnd" : "", "file");
   bool all_ok = true;
   int level = 0;
   for (uint32_t target = n; target >= n / 256 && target > 0; target /= 4, ++level) {
@@ -44,8 +46,9 @@ int run_demo(const DemoArgs& args) {
     HausdorffResult h = measure_hausdorff(scene.parts[0].mesh, torus, {.sampling = {.samples = 200000}});
     const bool ok = h.hausdorff <= bound;
     all_ok = all_ok && ok;
-    fmt::print("{:>5} {:>9} {:>12.6g} {:>12.6g} {:>9}  {}\n", level, scene.parts[0].mesh.triangles.size(), bound,
-               h.hausdorff, ok ? "yes" : "NO", file);
+    const std::string texture = args.keep_uvs ? fmt::format("{:.6g}", texture_bound_after(r.pm, steps)) : "";
+    fmt::print("{:>5} {:>9} {:>12.6g} {:>12.6g} {:>9} {:>12}  {}\n", level, scene.parts[0].mesh.triangles.size(), bound,
+               h.hausdorff, ok ? "yes" : "NO", texture, file);
   }
   fmt::print("\nbound = guaranteed two-sided distance to the input (successive mappings + boxes);\n"
              "measured = independent sampled Hausdorff distance (it can only under-estimate).\n");
@@ -60,6 +63,7 @@ void add_demo_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--resolution", args.resolution, "Torus grid resolution n (2·n² triangles; the paper's is 199)")
       ->check(CLI::Range(8, 2000));
   cmd->add_option("--out", args.out_dir, "Folder for the LOD files");
+  cmd->add_flag("--keep-uvs", args.keep_uvs, "Carry the torus's UVs (seams as shared borders) and report the texture bound");
   cmd->callback([&ctx] { ctx.exit_code = run_demo(args); });
 }
 
