@@ -259,3 +259,123 @@ TEST(Normals, NormalsAndColoursFollowTheMapping) {
 
 }  // namespace
 }  // namespace boundlod
+
+// Brute force for one collapse at a time (like tests/mapping/evaluate_test.cpp for the geometric
+// boxes): on every collapsible edge of a textured torus — interior, onto a seam, along a seam —
+// random points of every new triangle are located in the old neighbourhood by linear search, and
+// the UV offset there, moved by every corner of the old triangle's (random) UV box, must lie in
+// the new triangle's UV box. A wrong side (sector), a wrong corner value at g or a slide that is
+// not exactly on the seam shows up as an offset of the seam's UV jump.
+#include "mapping/evaluate.h"
+#include "mapping/frame.h"
+#include "mapping/texture.h"
+
+namespace boundlod {
+namespace {
+
+struct UvTri {
+  std::array<Vec2, 3> q, uv;
+  uint32_t id;
+};
+
+std::array<double, 3> bary(const UvTri& t, Vec2 x) {
+  const double area = cross(t.q[1] - t.q[0], t.q[2] - t.q[0]);
+  const double w0 = cross(t.q[1] - x, t.q[2] - x) / area, w1 = cross(t.q[2] - x, t.q[0] - x) / area;
+  return {w0, w1, 1 - w0 - w1};
+}
+
+Vec2 uv_at(const UvTri& t, Vec2 x) {
+  const auto w = bary(t, x);
+  return w[0] * t.uv[0] + w[1] * t.uv[1] + w[2] * t.uv[2];
+}
+
+TEST(Textures, UvBoxesHoldOnEveryCollapseAgainstBruteForce) {
+  const Mesh mesh = make_wrinkled_torus(14);
+  const Connectivity c = build_connectivity(mesh.triangles, mesh.positions.size());
+  const CornerAttributes attrs = gather_corner_attributes(mesh, true, false, false);
+  const SeamState seams = classify_seams(c, attrs);
+  const std::vector<ChartStretch> stretch = chart_stretch(mesh, c);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::vector<Box> boxes(mesh.triangles.size());
+  std::vector<UvBox> uv_boxes(mesh.triangles.size());
+  for (UvBox& b : uv_boxes) b = {{-0.01 * u01(rng), -0.01 * u01(rng)}, {0.01 * u01(rng), 0.01 * u01(rng)}};
+  const std::vector<uint8_t> locked(mesh.positions.size(), 0);
+  MeshView view{&c, &mesh.positions, &boxes, &locked};
+  view.attributes = &attrs, view.seams = &seams, view.uv_boxes = &uv_boxes, view.uv_stretch = &stretch;
+  int collapsible = 0, seam_slides = 0, pinned = 0;
+  size_t samples = 0;
+  for (uint32_t h = 0; h < c.twin.size(); ++h) {
+    if (c.twin[h] != kNone && c.twin[h] < h) continue;
+    const CollapseEvaluation ev = evaluate_collapse(view, h, {});
+    if (!ev.ok()) continue;
+    ++collapsible;
+    seam_slides += ev.moved >= 0;
+    const uint32_t a = c.origin(ev.collapse_he), b = c.target(ev.collapse_he);
+    pinned += ev.position == mesh.positions[a] || ev.position == mesh.positions[b];
+    const uint32_t moved_vertex = ev.moved == 0 ? a : (ev.moved == 1 ? b : kNone);
+    const ProjectionFrame f = make_frame(ev.origin, ev.direction);
+    std::vector<UvTri> olds, news;
+    std::vector<uint32_t> fan;
+    for (uint32_t v : {a, b}) {
+      outgoing_halfedges(c, v, fan);
+      for (uint32_t g : fan) {
+        const uint32_t t = tri_of(g);
+        if (std::any_of(olds.begin(), olds.end(), [t](const UvTri& o) { return o.id == t; })) continue;
+        UvTri ot{{}, {}, t}, nt{{}, {}, t};
+        int at_ends = 0;
+        const size_t j = std::find(ev.new_tri_ids.begin(), ev.new_tri_ids.end(), t) - ev.new_tri_ids.begin();
+        for (int k = 0; k < 3; ++k) {
+          const uint32_t u = c.he_vertex[3 * t + k];
+          ot.q[k] = u == moved_vertex ? ev.moved_to : project(f, mesh.positions[u]);
+          ot.uv[k] = attrs.uv(3 * t + k);
+          const bool end = u == a || u == b;
+          at_ends += end;
+          nt.q[k] = end ? ev.planar : ot.q[k];
+          if (end && j < ev.new_tri_ids.size())
+            nt.uv[k] = {ev.corner_values[2 * j], ev.corner_values[2 * j + 1]};
+          else
+            nt.uv[k] = ot.uv[k];
+        }
+        olds.push_back(ot);
+        if (at_ends == 1) news.push_back(nt);
+      }
+    }
+    ASSERT_EQ(news.size(), ev.new_tri_ids.size());
+    for (const UvTri& nt : news) {
+      const size_t j = std::find(ev.new_tri_ids.begin(), ev.new_tri_ids.end(), nt.id) - ev.new_tri_ids.begin();
+      const UvBox& nb = ev.new_uv_boxes[j];
+      for (int s = 0; s < 40; ++s) {
+        double r1 = u01(rng), r2 = u01(rng);
+        if (r1 + r2 > 1) r1 = 1 - r1, r2 = 1 - r2;
+        const Vec2 x = nt.q[0] + r1 * (nt.q[1] - nt.q[0]) + r2 * (nt.q[2] - nt.q[0]);
+        int best = -1;
+        double best_min = -1e300;
+        for (int k = 0; k < static_cast<int>(olds.size()); ++k) {
+          const auto w = bary(olds[k], x);
+          if (std::min({w[0], w[1], w[2]}) > best_min) best_min = std::min({w[0], w[1], w[2]}), best = k;
+        }
+        ASSERT_GT(best_min, -1e-9) << "a point of the new neighbourhood is outside the old one";
+        const Vec2 off = uv_at(olds[best], x) - uv_at(nt, x);
+        // The torus's UV triangles are 1/14 wide and its seams jump by 1: a value from the wrong
+        // side of a seam (at g, or through a sliver of the other side) would show here.
+        ASSERT_LT(length(off), 0.25) << "edge " << a << "-" << b << " moved " << ev.moved;
+        const UvBox& ob = uv_boxes[olds[best].id];
+        for (int corner = 0; corner < 4; ++corner) {
+          const Vec2 z{(corner & 1 ? ob.hi.x : ob.lo.x) + off.x, (corner & 2 ? ob.hi.y : ob.lo.y) + off.y};
+          ASSERT_TRUE(z.x >= nb.lo.x - 1e-9 && z.x <= nb.hi.x + 1e-9 && z.y >= nb.lo.y - 1e-9 && z.y <= nb.hi.y + 1e-9)
+              << "UV box containment fails: edge " << a << "-" << b << " moved " << ev.moved << " offset " << off.x
+              << " " << off.y;
+        }
+        ++samples;
+      }
+    }
+  }
+  std::printf("UV boxes: %d collapsible edges (%d slides along a seam, %d pinned), %zu samples\n", collapsible,
+              seam_slides, pinned, samples);
+  EXPECT_GT(seam_slides, 10);
+  EXPECT_GT(collapsible, 300);
+}
+
+}  // namespace
+}  // namespace boundlod
