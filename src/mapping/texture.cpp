@@ -156,7 +156,7 @@ void propagate_uv_boxes(const AttributeView& v, const EdgeNeighborhood& nb, cons
 
 namespace {
 
-ChartStretch triangle_stretch(const Mesh& mesh, size_t t) {
+ChartStretch::Level triangle_stretch(const Mesh& mesh, size_t t) {
   const Tri& v = mesh.triangles[t];
   const Tri& u = mesh.uv_triangles[t];
   const Vec3 e1 = mesh.positions[v[1]] - mesh.positions[v[0]], e2 = mesh.positions[v[2]] - mesh.positions[v[0]];
@@ -164,13 +164,13 @@ ChartStretch triangle_stretch(const Mesh& mesh, size_t t) {
   const double det = cross(f1, f2);
   if (length(cross(e1, e2)) == 0) return {};  // no surface: nothing to reach
   constexpr double inf = std::numeric_limits<double>::infinity();
-  if (!(std::fabs(det) > 0)) return {inf, inf, inf};
+  if (!(std::fabs(det) > 0)) return {inf, inf, inf, 0};
   // J = [e1 e2]·[f1 f2]⁻¹ (3×2), columns c0, c1; JᵀJ = [[c0·c0, c0·c1], [c0·c1, c1·c1]].
   const double i00 = f2.y / det, i01 = -f2.x / det, i10 = -f1.y / det, i11 = f1.x / det;
   const Vec3 c0 = i00 * e1 + i10 * e2, c1 = i01 * e1 + i11 * e2;
   // Rounding of these products: a relative 1e-12 margin is far above it.
   const double grow = 1 + 1e-12;
-  return {dot(c0, c0) * grow, std::fabs(dot(c0, c1)) * grow, dot(c1, c1) * grow};
+  return {dot(c0, c0) * grow, std::fabs(dot(c0, c1)) * grow, dot(c1, c1) * grow, 0};
 }
 
 }  // namespace
@@ -190,11 +190,37 @@ std::vector<ChartStretch> chart_stretch(const Mesh& mesh, const Connectivity& c)
     if (o == kNone || !(uv(h) == uv(next_he(o))) || !(uv(next_he(h)) == uv(o))) continue;
     parent[find(tri_of(h))] = find(tri_of(o));
   }
+  std::vector<ChartStretch::Level> stretch(n);
+  std::vector<double> lip(n);
+  std::vector<std::vector<double>> by_chart(n);  // per chart root: its triangles' stretch
+  for (uint32_t t = 0; t < n; ++t) {
+    stretch[t] = triangle_stretch(mesh, t);
+    const ChartStretch::Level& l = stretch[t];
+    lip[t] = std::sqrt(0.5 * (l.A + l.D) + std::sqrt(0.25 * (l.A - l.D) * (l.A - l.D) + l.B * l.B));
+    by_chart[find(t)].push_back(lip[t]);
+  }
+  std::vector<double> median(n, 0.0);
+  for (uint32_t r = 0; r < n; ++r) {
+    auto& l = by_chart[r];
+    if (l.empty()) continue;
+    std::nth_element(l.begin(), l.begin() + static_cast<std::ptrdiff_t>(l.size() / 2), l.end());
+    median[r] = l[l.size() / 2];
+  }
+  constexpr std::array<double, ChartStretch::kLevels> kFactor{std::numeric_limits<double>::infinity(), 16, 8, 4, 2};
   std::vector<ChartStretch> chart(n), out(n);
   for (uint32_t t = 0; t < n; ++t) {
-    const ChartStretch s = triangle_stretch(mesh, t);
-    ChartStretch& m = chart[find(t)];
-    m = {std::max(m.A, s.A), std::max(m.B, s.B), std::max(m.D, s.D)};
+    const Tri& v = mesh.triangles[t];
+    const Vec3 p0 = mesh.positions[v[0]], p1 = mesh.positions[v[1]], p2 = mesh.positions[v[2]];
+    const double diameter = std::max({length(p1 - p0), length(p2 - p1), length(p0 - p2)});
+    const ChartStretch::Level& s = stretch[t];
+    for (int i = 0; i < ChartStretch::kLevels; ++i) {
+      ChartStretch::Level& m = chart[find(t)].level[i];
+      if (i == 0 || lip[t] <= kFactor[i] * median[find(t)]) {
+        m.A = std::max(m.A, s.A), m.B = std::max(m.B, s.B), m.D = std::max(m.D, s.D);
+      } else {
+        m.excess += diameter;
+      }
+    }
   }
   for (uint32_t t = 0; t < n; ++t) out[t] = chart[find(t)];
   return out;

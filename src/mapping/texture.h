@@ -19,8 +19,10 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "mapping/neighborhood.h"
@@ -68,17 +70,32 @@ void propagate_uv_boxes(const AttributeView& v, const EdgeNeighborhood& nb, cons
 // JᵀJ = [[a, b], [b, d]], the chart keeps A = max a, B = max |b|, D = max d; then for every
 // triangle t of the chart and every offset c with |c.x| ≤ X, |c.y| ≤ Y,
 //     |J_t c|² = a c.x² + 2 b c.x c.y + d c.y² ≤ A X² + 2 B X Y + D Y².
-// Along a UV segment inside the chart, the surface path has length ≤ that reach (per unit of
-// the segment's extents), which is what the texture bound needs. Infinite when a triangle with
-// area has a degenerate UV image.
+// A straight UV segment meets each (convex) UV triangle in one piece, whose surface image is a
+// straight segment inside that 3D triangle: its length is at most |J_t piece|, and also at most
+// the triangle's diameter. So the chart's badly stretched triangles (stretch over a threshold;
+// near-degenerate UV images) can be left out of A, B, D and counted instead by `excess`, the sum
+// of their 3D diameters: the surface path of any UV segment c inside the chart has length
+// ≤ sqrt(A X² + 2 B X Y + D Y²) + excess, the *reach* of a box holding c. Every threshold gives a
+// valid reach; the chart keeps kLevels of them (all triangles, then 16, 8, 4, 2 × the median
+// stretch) and the reach is the smallest.
 struct ChartStretch {
-  double A = 0, B = 0, D = 0;
+  static constexpr int kLevels = 5;
+  struct Level {
+    double A = 0, B = 0, D = 0;
+    double excess = 0;
+  };
+  std::array<Level, kLevels> level{};
   double reach(const UvBox& box) const {
     const double x = std::max(-box.lo.x, box.hi.x), y = std::max(-box.lo.y, box.hi.y);
-    // (1 + 1e-12): the rounding of this evaluation and of A, B, D.
-    return std::sqrt(A * x * x + 2 * B * x * y + D * y * y) * (1 + 1e-12);
+    double best = std::numeric_limits<double>::infinity();
+    for (const Level& l : level) best = std::min(best, std::sqrt(l.A * x * x + 2 * l.B * x * y + l.D * y * y) + l.excess);
+    return best * (1 + 1e-12);  // the rounding of this evaluation and of A, B, D, excess
   }
-  double lipschitz() const { return std::sqrt(0.5 * (A + D) + std::sqrt(0.25 * (A - D) * (A - D) + B * B)); }
+  // The largest singular value over all the chart's triangles (level 0).
+  double lipschitz() const {
+    const Level& l = level[0];
+    return std::sqrt(0.5 * (l.A + l.D) + std::sqrt(0.25 * (l.A - l.D) * (l.A - l.D) + l.B * l.B));
+  }
 };
 
 // Per triangle of `mesh` (connectivity triangle t = mesh triangle t): its chart's stretch.
