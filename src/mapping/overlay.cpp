@@ -46,13 +46,31 @@ void barycentric(Vec2 a, Vec2 b, Vec2 c, Vec2 x, double w[3]) {
   w[2] = 1.0 - w[0] - w[1];
 }
 
-// N(x) − (slope · t · d) for x in new triangle j: the new surface at t = 0, and g's weight.
-Vec3 new_surface(const OverlayInput& in, int j, Vec2 x, double& slope) {
+// The new fan, prepared once per overlay: g at height 0 and each new triangle's reciprocal
+// doubled area (new_surface runs a few dozen times per overlay).
+struct NewFan {
+  Vec3 g0;
+  std::vector<double> inv_area;
+};
+
+void prepare_fan(const OverlayInput& in, NewFan& fan) {
+  fan.g0 = lift(*in.frame, in.p, 0);
+  fan.inv_area.resize(in.nb->new_count());
+  for (int j = 0; j < in.nb->new_count(); ++j) {
+    NewTri nt = new_tri(in, j);
+    fan.inv_area[j] = 1.0 / cross(in.local_q[nt.w0] - in.p, in.local_q[nt.w1] - in.p);
+  }
+}
+
+// N(x) − (slope · t · d) for x in new triangle j: the new surface at t = 0, and g's weight (its
+// barycentric coordinate, extrapolated when x is outside by rounding).
+Vec3 new_surface(const OverlayInput& in, const NewFan& fan, int j, Vec2 x, double& slope) {
   NewTri nt = new_tri(in, j);
-  double w[3];
-  barycentric(in.p, in.local_q[nt.w0], in.local_q[nt.w1], x, w);
-  slope = w[0];
-  return w[0] * lift(*in.frame, in.p, 0) + w[1] * in.local_pos[nt.w0] + w[2] * in.local_pos[nt.w1];
+  const Vec2 b = in.local_q[nt.w0], c = in.local_q[nt.w1];
+  const double w0 = cross(b - x, c - x) * fan.inv_area[j], w1 = cross(c - x, in.p - x) * fan.inv_area[j];
+  const double w2 = 1.0 - w0 - w1;
+  slope = w0;
+  return w0 * fan.g0 + w1 * in.local_pos[nt.w0] + w2 * in.local_pos[nt.w1];
 }
 
 // Old surface at x in old triangle k.
@@ -71,7 +89,8 @@ bool may_contain(Vec2 a, Vec2 b, Vec2 c, Vec2 x) {
 
 // An old vertex (a or b) lies in some new triangle(s): the new surface there vs. the vertex itself.
 // Returns the new triangles that may contain it (0: none, certainly outside all).
-uint64_t add_old_vertex(const OverlayInput& in, int local, uint64_t fan_mask, std::vector<CellPoint>& out) {
+uint64_t add_old_vertex(const OverlayInput& in, const NewFan& fan, int local, uint64_t fan_mask,
+                        std::vector<CellPoint>& out) {
   const int n = in.nb->new_count();
   const Vec2 x = in.local_q[local];
   uint64_t found = 0;
@@ -82,7 +101,7 @@ uint64_t add_old_vertex(const OverlayInput& in, int local, uint64_t fan_mask, st
     const bool forced = local == in.moved && j == in.moved_new_tri;
     if (!forced && !may_contain(in.p, in.local_q[nt.w0], in.local_q[nt.w1], x)) continue;
     double slope;
-    Vec3 n0 = new_surface(in, j, x, slope);
+    Vec3 n0 = new_surface(in, fan, j, x, slope);
     out.push_back({x, n0 - in.local_pos[local], slope, fan_mask, bit(j)});
     found |= bit(j);
   }
@@ -233,7 +252,7 @@ uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t
   return mask;
 }
 
-void add_crossings(const OverlayInput& in, const uint64_t wedges[2], std::vector<CellPoint>& out) {
+void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wedges[2], std::vector<CellPoint>& out) {
   thread_local std::vector<OldEdge> edges;
   collect_old_edges(*in.nb, edges);
   for (const OldEdge& e : edges) {
@@ -261,7 +280,7 @@ void add_crossings(const OverlayInput& in, const uint64_t wedges[2], std::vector
         Vec2 x = q0 + s * (q1 - q0);
         Vec3 o = in.local_pos[e.x0] + s * (in.local_pos[e.x1] - in.local_pos[e.x0]);
         double slope;
-        Vec3 n0 = new_surface(in, nj, x, slope);
+        Vec3 n0 = new_surface(in, fan, nj, x, slope);
         out.push_back({x, n0 - o, slope, e.tris, sides, false, first});
         first = false;
         if (lo == hi) break;
@@ -280,10 +299,12 @@ bool build_overlay(const OverlayInput& in, std::vector<CellPoint>& out) {
   add_ring_vertices(in, out);
   // A pinned vertex is where g is: the generated vertex's point below stands for it.
   uint64_t wedges[2] = {0, 0};  // the new triangles a and b lie in
-  if (in.fixed != 0 && !(wedges[0] = add_old_vertex(in, 0, fan_a, out))) return false;
-  if (in.fixed != 1 && !(wedges[1] = add_old_vertex(in, 1, fan_b, out))) return false;
+  thread_local NewFan fan;
+  prepare_fan(in, fan);
+  if (in.fixed != 0 && !(wedges[0] = add_old_vertex(in, fan, 0, fan_a, out))) return false;
+  if (in.fixed != 1 && !(wedges[1] = add_old_vertex(in, fan, 1, fan_b, out))) return false;
   if (!add_generated_vertex(in, out)) return false;
-  add_crossings(in, wedges, out);
+  add_crossings(in, fan, wedges, out);
   return true;
 }
 

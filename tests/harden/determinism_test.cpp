@@ -57,8 +57,8 @@ uint64_t simplify_and_hash(const Mesh& m, uint32_t target) {
 }
 
 // Recorded after the golden-section and projection-margin changes (history in docs/hardening.md).
-constexpr uint64_t kTorusHash = 0x64d4c3063fb13ca1ull;
-constexpr uint64_t kBunnyHash = 0xf5bbb61284f2c4e1ull;
+constexpr uint64_t kTorusHash = 0x1468b4c41cc12981ull;
+constexpr uint64_t kBunnyHash = 0xf47a61e53c20fb44ull;
 
 TEST(Determinism, WrinkledTorusProgressiveMeshHash) {
   const Mesh m = make_wrinkled_torus(40);
