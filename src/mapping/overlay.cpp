@@ -227,7 +227,10 @@ uint64_t walk_wedges(int j0, int j1, bool end_wedge, bool ccw, int m) {
 // ring vertex sits on its own spoke; a or b lies in the wedges `wedges[·]` (every wedge that may
 // contain it). The spokes bounding those wedges are added too, so the mask only over-
 // approximates; each spoke in it is still tested exactly. Anything in doubt: every spoke.
-uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t wedges[2]) {
+// `walked`: the spokes the walk itself passes, which the edge crosses unless an end's wedge was
+// in doubt; the cheap "certainly apart" pre-test is skipped for them (it could only say no).
+uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t wedges[2], uint64_t& walked) {
+  walked = 0;
   const int m = in.nb->ring_size();
   const uint64_t every = m == 64 ? ~uint64_t{0} : bit(m) - 1;
   if (in.fixed >= 0 || in.moved >= 0 || !in.nb->closed || in.exhaustive_crossings) return every;
@@ -240,7 +243,8 @@ uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t
     return mask;
   };
   // e.x0 is a or b (every old interior edge has one of them); e.x1 is b or a ring vertex.
-  uint64_t mask = bounding(wedges[e.x0]) | (e.x1 < 2 ? bounding(wedges[e.x1]) : 0);
+  const uint64_t bounds = bounding(wedges[e.x0]) | (e.x1 < 2 ? bounding(wedges[e.x1]) : 0);
+  uint64_t mask = 0;
   for (uint64_t w0 = wedges[e.x0]; w0; w0 &= w0 - 1) {
     const int j0 = __builtin_ctzll(w0);
     if (e.x1 >= 2) {
@@ -249,7 +253,8 @@ uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t
     }
     for (uint64_t w1 = wedges[e.x1]; w1; w1 &= w1 - 1) mask |= walk_wedges(j0, __builtin_ctzll(w1), true, ccw, m);
   }
-  return mask;
+  walked = mask;
+  return mask | bounds;
 }
 
 void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wedges[2], std::vector<CellPoint>& out) {
@@ -258,12 +263,13 @@ void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wed
   for (const OldEdge& e : edges) {
     if (e.x0 == in.fixed || e.x1 == in.fixed) continue;  // it meets g at the pinned vertex
     const Vec2 q0 = in.local_q[e.x0], q1 = in.local_q[e.x1];
-    for (uint64_t spokes = spokes_to_test(in, e, wedges); spokes; spokes &= spokes - 1) {
+    uint64_t walked;
+    for (uint64_t spokes = spokes_to_test(in, e, wedges, walked); spokes; spokes &= spokes - 1) {
       const int j = __builtin_ctzll(spokes);
       const int w = 2 + j;  // new edge g – ring[j]
       if (e.x0 == w || e.x1 == w) continue;  // they meet at the ring vertex, already a cell vertex
       // Cheap rejection first: both ends of one segment certainly on the same side of the other.
-      if (certainly_apart(q0, q1, in.p, in.local_q[w])) continue;
+      if (!(walked & bit(j)) && certainly_apart(q0, q1, in.p, in.local_q[w])) continue;
       double lo, hi, rlo, rhi;
       crossing_interval(q0, q1, in.p, in.local_q[w], lo, hi);
       if (lo > hi) continue;
