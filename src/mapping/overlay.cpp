@@ -229,8 +229,12 @@ uint64_t walk_wedges(int j0, int j1, bool end_wedge, bool ccw, int m) {
 // approximates; each spoke in it is still tested exactly. Anything in doubt: every spoke.
 // `walked`: the spokes the walk itself passes, which the edge crosses unless an end's wedge was
 // in doubt; the cheap "certainly apart" pre-test is skipped for them (it could only say no).
-uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t wedges[2], uint64_t& walked) {
+// `certain`: each end of the edge is in exactly one wedge, so the walked spokes are exactly the
+// crossed ones and their crossings certainly lie on the spoke.
+uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t wedges[2], uint64_t& walked,
+                        bool& certain) {
   walked = 0;
+  certain = false;
   const int m = in.nb->ring_size();
   const uint64_t every = m == 64 ? ~uint64_t{0} : bit(m) - 1;
   if (in.fixed >= 0 || in.moved >= 0 || !in.nb->closed || in.exhaustive_crossings) return every;
@@ -254,6 +258,8 @@ uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t
     for (uint64_t w1 = wedges[e.x1]; w1; w1 &= w1 - 1) mask |= walk_wedges(j0, __builtin_ctzll(w1), true, ccw, m);
   }
   walked = mask;
+  auto one = [](uint64_t w) { return w != 0 && (w & (w - 1)) == 0; };
+  certain = one(wedges[e.x0]) && (e.x1 >= 2 || one(wedges[e.x1]));
   return mask | bounds;
 }
 
@@ -264,7 +270,8 @@ void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wed
     if (e.x0 == in.fixed || e.x1 == in.fixed) continue;  // it meets g at the pinned vertex
     const Vec2 q0 = in.local_q[e.x0], q1 = in.local_q[e.x1];
     uint64_t walked;
-    for (uint64_t spokes = spokes_to_test(in, e, wedges, walked); spokes; spokes &= spokes - 1) {
+    bool certain;
+    for (uint64_t spokes = spokes_to_test(in, e, wedges, walked, certain); spokes; spokes &= spokes - 1) {
       const int j = __builtin_ctzll(spokes);
       const int w = 2 + j;  // new edge g – ring[j]
       if (e.x0 == w || e.x1 == w) continue;  // they meet at the ring vertex, already a cell vertex
@@ -273,8 +280,10 @@ void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wed
       double lo, hi, rlo, rhi;
       crossing_interval(q0, q1, in.p, in.local_q[w], lo, hi);
       if (lo > hi) continue;
-      crossing_interval(in.p, in.local_q[w], q0, q1, rlo, rhi);
-      if (rlo > rhi) continue;
+      if (!(certain && (walked & bit(j)))) {  // else the crossing is certainly on the spoke
+        crossing_interval(in.p, in.local_q[w], q0, q1, rlo, rhi);
+        if (rlo > rhi) continue;
+      }
       // The crossing lies on spoke j, where the new triangles on both sides of it agree: one of
       // them (its plane extended) gives D at both ends of the interval, and D at the true
       // crossing is a convex combination of those two values (D is affine along the old edge
