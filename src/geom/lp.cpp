@@ -479,11 +479,7 @@ MinimaxResult minimize_max_abs_affine_envelope(const double* m, const double* b,
   line_buffer.resize(2 * static_cast<size_t>(n));
   hull_buffer.resize(2 * static_cast<size_t>(n));
   Line* lines = line_buffer.data();
-  int count = 0;
-  for (int k = 0; k < n; ++k) {
-    lines[count++] = {m[k], b[k]};
-    lines[count++] = {-m[k], -b[k]};
-  }
+  const int count = 2 * n;
   result.status = LpStatus::Optimal;
   bool any_slope = false;
   for (int k = 0; k < n; ++k) any_slope = any_slope || m[k] != 0;
@@ -492,10 +488,20 @@ MinimaxResult minimize_max_abs_affine_envelope(const double* m, const double* b,
     result.z = max_abs_affine(m, b, n, 0);
     return result;
   }
-  // Slopes ascending; for equal slopes only the highest line can be on the upper envelope.
-  std::sort(lines, lines + count, [](const Line& p, const Line& q) {
+  // Slopes ascending; for equal slopes only the highest line can be on the upper envelope. The
+  // lines −(m t + b) are the lines m t + b mirrored, so sorting the n lines and reading them
+  // backwards, negated, gives the other n in order: a merge of the two is the sorted 2n.
+  auto before = [](const Line& p, const Line& q) {
     return p.slope < q.slope || (p.slope == q.slope && p.intercept > q.intercept);
-  });
+  };
+  Line* pos = hull_buffer.data();  // scratch until the hull is built
+  for (int k = 0; k < n; ++k) pos[k] = {m[k], b[k]};
+  std::sort(pos, pos + n, before);
+  for (int i = 0, j = n - 1, out = 0; out < count; ++out) {
+    const Line neg = j >= 0 ? Line{-pos[j].slope, -pos[j].intercept} : Line{};
+    if (j < 0 || (i < n && !before(neg, pos[i]))) lines[out] = pos[i++];
+    else lines[out] = neg, --j;
+  }
   // Upper envelope (convex-hull trick): l2 between l1 and l3 (slopes s1 < s2 < s3) is hidden
   // when l1 and l3 meet at or left of where l1 and l2 meet:
   //   (c1 - c3) / (s3 - s1) <= (c1 - c2) / (s2 - s1)  <=>  (c1 - c3)(s2 - s1) <= (c1 - c2)(s3 - s1).
