@@ -73,10 +73,14 @@ double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, c
   // BoxConstraints::build + boxes_at in one pass, for a single height.
   new_boxes.assign(new_count, Box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
   for (const CellPoint& p : points) {
+    // The union of the old boxes here, then moved by −D (rounding is monotone, so this equals
+    // the union of the moved boxes exactly).
+    uint64_t om = p.old_mask;
+    if (!om) return HUGE_VAL;  // a cell point always touches an old triangle: doubt, reject
+    Box u = old_boxes[__builtin_ctzll(om)];
+    for (om &= om - 1; om; om &= om - 1) grow_to_contain(u, old_boxes[__builtin_ctzll(om)], Vec3{0, 0, 0});
     const Vec3 offset = -(p.base + (p.slope * t) * d);
-    Box moved{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};  // the old boxes here, moved by −D
-    for (uint64_t om = p.old_mask; om; om &= om - 1) grow_to_contain(moved, old_boxes[__builtin_ctzll(om)], offset);
-    for (uint64_t nm = p.new_mask; nm; nm &= nm - 1) grow_to_contain(new_boxes[__builtin_ctzll(nm)], moved, Vec3{0, 0, 0});
+    for (uint64_t nm = p.new_mask; nm; nm &= nm - 1) grow_to_contain(new_boxes[__builtin_ctzll(nm)], u, offset);
   }
   double worst = 0;
   for (Box& b : new_boxes) {
