@@ -28,7 +28,7 @@ target_compile_options(boundlod_options INTERFACE -fsanitize=fuzzer-no-link)
 
 set(BOUNDLOD_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
-# One target per entry point. FUZZ_FORMAT picks the reader in fuzz_reader.cpp.
+# One target per entry point. FUZZ_FORMAT picks the reader in fuzz_reader.cpp; fuzz_blpm reads .blpm.
 function(boundlod_fuzzer name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${BOUNDLOD_SOURCE_DIR}/src)
@@ -40,6 +40,7 @@ foreach(format obj ply off stl gltf glb)
   boundlod_fuzzer(fuzz_${format} fuzz_reader.cpp)
   target_compile_definitions(fuzz_${format} PRIVATE BOUNDLOD_FUZZ_FORMAT="${format}")
 endforeach()
+boundlod_fuzzer(fuzz_blpm fuzz_blpm.cpp)
 boundlod_fuzzer(fuzz_simplify fuzz_simplify.cpp simplify_input.cpp)
 
 # Writes the seed corpora (small valid files of every format, from the project's generators and

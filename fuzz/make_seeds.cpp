@@ -5,6 +5,7 @@
 //
 //   make_seeds OUT_DIR
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -14,6 +15,9 @@
 
 #include "boundlod/generate.h"
 #include "boundlod/io.h"
+#include "boundlod/pm_file.h"
+#include "boundlod/simplify.h"
+#include "io/blpm.h"
 #include "simplify_input.h"
 
 namespace {
@@ -205,6 +209,28 @@ std::string glb(const Mesh& m) {
   return out;
 }
 
+// A .blpm of `mesh` simplified as far as it goes (fins: locked junction copies, so vertex_origin
+// is written too), and the same progressive mesh cut to its first collapse.
+std::string blpm(const std::string& name, const Mesh& mesh, size_t max_collapses) {
+  PmPart part{name, "stone", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, simplify(mesh).pm};
+  ProgressiveMesh& pm = part.pm;
+  if (pm.collapses.size() > max_collapses) {
+    pm.collapses.resize(max_collapses);
+    pm.triangles_after.resize(max_collapses + 1);
+  }
+  return detail::encode_blpm(PmFile{{part}});
+}
+
+// Two parts (one empty, as `boundlod pm` writes for a part without triangles) in one file.
+std::string blpm_two_parts() {
+  PmFile file;
+  file.parts.push_back({"tetra", "", {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 1, 2, 3, 1}, simplify(tetrahedron()).pm});
+  PmPart empty{"empty", "", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, {}};
+  empty.pm.triangles_after = {0};
+  file.parts.push_back(empty);
+  return detail::encode_blpm(file);
+}
+
 const char* kObjHand =
     "# hand-written: groups, materials, negative indices, quads, vt/vn\n"
     "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1\n"
@@ -238,11 +264,14 @@ int main(int argc, char** argv) {
     save(out / "stl", name + "_ascii.stl", stl_ascii(mesh));
     save(out / "gltf", name + ".gltf", gltf_text(mesh));
     save(out / "glb", name + ".glb", glb(mesh));
+    save(out / "blpm", name + ".blpm", blpm(name, mesh, SIZE_MAX));
+    save(out / "blpm", name + "_one.blpm", blpm(name, mesh, 1));
     save(out / "simplify", name + "_lazy.bin", fuzz::encode_simplify_input(mesh, 0));
     save(out / "simplify", name + "_complete_half.bin", fuzz::encode_simplify_input(mesh, 1 | (2 << 2)));
     save(out / "simplify", name + "_paper.bin", fuzz::encode_simplify_input(mesh, 2));
   }
   save(out / "obj", "hand.obj", kObjHand);
+  save(out / "blpm", "two_parts.blpm", blpm_two_parts());
   save(out / "ply", "strips.ply", ply_strips());
   save(out / "off", "quads.off", "COFF\n# comment\n4 1 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n1 1 0 0 0 1 1\n0 1 0 1 1 1 1\n4 0 1 2 3\n");
   fs::remove_all(tmp);

@@ -9,4 +9,5 @@ target_sources(boundlod_cli PRIVATE
   cmd_pm.cpp
   cmd_extract.cpp
   progress.cpp
+  threads.cpp
 )

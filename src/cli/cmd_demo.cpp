@@ -12,6 +12,7 @@
 #include "boundlod/measure.h"
 #include "boundlod/simplify.h"
 #include "cli/commands.h"
+#include "cli/threads.h"
 
 namespace boundlod::cli {
 namespace {
@@ -19,6 +20,7 @@ namespace {
 struct DemoArgs {
   int resolution = 120;
   std::string out_dir = "boundlod-demo";
+  int threads = 0;
 };
 
 int run_demo(const DemoArgs& args) {
@@ -60,7 +62,11 @@ void add_demo_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--resolution", args.resolution, "Torus grid resolution n (2·n² triangles; the paper's is 199)")
       ->check(CLI::Range(8, 2000));
   cmd->add_option("--out", args.out_dir, "Folder for the LOD files");
-  cmd->callback([&ctx] { ctx.exit_code = run_demo(args); });
+  add_threads_option(cmd, args.threads);  // the referee's sampling runs in parallel
+  cmd->callback([&ctx] {
+    const ThreadLimit limit(args.threads);
+    ctx.exit_code = run_demo(args);
+  });
 }
 
 }  // namespace boundlod::cli

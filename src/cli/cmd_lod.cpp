@@ -20,6 +20,7 @@
 #include "cli/commands.h"
 #include "cli/error_option.h"
 #include "cli/progress.h"
+#include "cli/threads.h"
 #include "io/blpm.h"
 
 namespace boundlod::cli {
@@ -30,6 +31,7 @@ struct LodArgs {
   uint32_t levels = 0, min_triangles = 64;
   double pixels = 1, fov = 45, height = 1080;
   bool measure = false, json = false, quiet = false, verbose = false;
+  int threads = 0;
 };
 
 // "0.01,0.5%,2": model units, or percentages of the part's bbox diagonal.
@@ -266,7 +268,9 @@ void add_lod_command(CLI::App& app, Context& ctx) {
   auto* quiet = cmd->add_flag("--quiet", args.quiet, "No progress bar and no table");
   auto* verbose = cmd->add_flag("--verbose", args.verbose, "More detail");
   quiet->excludes(verbose);
+  add_threads_option(cmd, args.threads);
   cmd->callback([&ctx] {
+    const ThreadLimit limit(args.threads);
     run(args);
     ctx.exit_code = 0;
   });

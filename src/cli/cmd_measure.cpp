@@ -8,6 +8,7 @@
 #include "boundlod/io.h"
 #include "boundlod/measure.h"
 #include "cli/commands.h"
+#include "cli/threads.h"
 
 namespace boundlod::cli {
 
@@ -17,6 +18,7 @@ void add_measure_command(CLI::App& app, Context& ctx) {
   static bool json = false;
   static std::size_t samples = 0;
   static uint64_t seed = 1;
+  static int threads = 0;
   cmd->add_option("A", file_a, "First mesh file")->required();
   cmd->add_option("B", file_b, "Second mesh file")->required();
   cmd->add_flag("--json", json, "Print one JSON object with hausdorff, a_to_b, b_to_a, bbox_diagonal");
@@ -24,7 +26,9 @@ void add_measure_command(CLI::App& app, Context& ctx) {
                   "Area-proportional samples per mesh, on top of vertices, edge midpoints and centroids "
                   "(default: max(1e6, 10 x triangles))");
   cmd->add_option("--seed", seed, "Sampling seed");
+  add_threads_option(cmd, threads);
   cmd->callback([&ctx] {
+    const ThreadLimit limit(threads);
     Mesh a = merge_parts(read_scene(file_a));
     Mesh b = merge_parts(read_scene(file_b));
     HausdorffResult r = measure_hausdorff(a, b, {.sampling = {.samples = samples, .seed = seed}});

@@ -13,6 +13,7 @@
 #include "boundlod/simplify.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "cli/threads.h"
 
 namespace boundlod::cli {
 namespace {
@@ -22,6 +23,7 @@ struct PmArgs {
   uint32_t triangles = 0;
   double error = std::numeric_limits<double>::infinity();
   bool json = false, quiet = false;
+  int threads = 0;
 };
 
 void run(const PmArgs& args) {
@@ -78,7 +80,9 @@ void add_pm_command(CLI::App& app, Context& ctx) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", args.json, "Print one JSON object");
   cmd->add_flag("--quiet", args.quiet, "No progress bar and no summary");
+  add_threads_option(cmd, args.threads);
   cmd->callback([&ctx] {
+    const ThreadLimit limit(args.threads);
     run(args);
     ctx.exit_code = 0;
   });

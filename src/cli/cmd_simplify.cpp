@@ -14,6 +14,7 @@
 #include "boundlod/stats.h"
 #include "cli/commands.h"
 #include "cli/error_option.h"
+#include "cli/threads.h"
 
 namespace boundlod::cli {
 namespace {
@@ -106,12 +107,12 @@ void add_simplify_command(CLI::App& app, Context& ctx) {
   cmd->add_flag("--keep-uvs", args.keep_uvs,
                 "Carry texture coordinates through the mapping (UV-seam vertices are kept fixed)");
   cmd->add_flag("--weld-parts", args.weld_parts, "Merge parts that share vertex positions into one surface first");
-  cmd->add_option("--threads", args.threads, "Threads for simplifying parts in parallel (0 = all cores)")
-      ->check(CLI::Range(0, 1024));
+  add_threads_option(cmd, args.threads);
   cmd->add_flag("--json", args.json, "Print one JSON object");
   cmd->callback([&ctx] {
     if (!args.triangles && args.ratio <= 0 && args.error.empty())
       throw UsageError("simplify needs --triangles, --ratio or --error");
+    const ThreadLimit limit(args.threads);  // simplify_scene limits itself; this covers the rest
     run(args);
     ctx.exit_code = 0;
   });

@@ -11,4 +11,5 @@ target_sources(boundlod PRIVATE
   write_ply.cpp
   write_gltf.cpp
   blpm.cpp
+  temp_output.cpp
 )

@@ -2,16 +2,16 @@
 // and every collapse. Little-endian regardless of the host; float64 as IEEE-754 bit patterns.
 #include "io/blpm.h"
 
-#include <unistd.h>
-
 #include <bit>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "boundlod/error.h"
 #include "io/readers.h"
+#include "io/temp_output.h"
 
 namespace boundlod::detail {
 namespace {
@@ -148,6 +148,9 @@ PmPart decode_part(Reader& r, size_t index) {
     if (o >= vertices) r.fail(at, label + ": vertex origin " + std::to_string(o) + " out of range");
   }
   pm.collapses.resize(collapses);
+  // A collapse removes a vertex for good: one that joins an already removed vertex would make
+  // extraction's union-find a cycle (kept 0 / removed 1, then kept 1 / removed 0: an endless loop).
+  std::vector<uint8_t> removed(vertices, 0);
   double previous = 0;
   for (uint32_t k = 0; k < collapses; ++k) {
     CollapseRecord& c = pm.collapses[k];
@@ -157,6 +160,10 @@ PmPart decode_part(Reader& r, size_t index) {
     if (c.kept >= vertices || c.removed >= vertices || c.kept == c.removed)
       r.fail(at, label + ": collapse " + std::to_string(k) + " joins vertices " + std::to_string(c.kept) + " and " +
                      std::to_string(c.removed) + " of " + std::to_string(vertices));
+    if (removed[c.kept] || removed[c.removed])
+      r.fail(at, label + ": collapse " + std::to_string(k) + " uses vertex " +
+                     std::to_string(removed[c.kept] ? c.kept : c.removed) + ", removed by an earlier collapse");
+    removed[c.removed] = 1;
     c.position = {r.finite(), r.finite(), r.finite()};
     const size_t bound_at = r.offset();
     c.bound = r.finite();
@@ -234,21 +241,14 @@ PmFile decode_blpm(std::string_view bytes, const std::string& name) {
 }
 
 void write_file_atomically(const std::filesystem::path& file, std::string_view bytes) {
-  // Same folder as the target so the rename stays on one file system and is atomic.
-  std::filesystem::path temp = file;
-  temp += ".tmp." + std::to_string(::getpid());
-  std::FILE* out = std::fopen(temp.c_str(), "wb");
+  TempOutput temp(file);
+  std::FILE* out = std::fopen(temp.path().c_str(), "wb");
   if (!out) throw InputError(file.string(), "", std::string("cannot write: ") + std::strerror(errno));
   bool ok = std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size();
   std::string reason = ok ? "" : std::string("write failed: ") + std::strerror(errno);
   if (std::fclose(out) != 0 && ok) ok = false, reason = std::string("write failed: ") + std::strerror(errno);
-  std::error_code ec;
-  if (ok) std::filesystem::rename(temp, file, ec);
-  if (ok && ec) ok = false, reason = "cannot rename temporary file: " + ec.message();
-  if (!ok) {
-    std::filesystem::remove(temp, ec);
-    throw InputError(file.string(), "", reason);
-  }
+  if (!ok) throw InputError(file.string(), "", reason);  // ~TempOutput removes the temporary
+  temp.commit();
 }
 
 }  // namespace boundlod::detail

@@ -1,7 +1,5 @@
-// read_scene / write_scene: pick the format by extension, weld, write atomically.
+// read_scene / write_scene: pick the format by extension, weld, write atomically (io/temp_output.h).
 #include "boundlod/io.h"
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -12,6 +10,7 @@
 
 #include "boundlod/error.h"
 #include "io/readers.h"
+#include "io/temp_output.h"
 #include "mesh/weld.h"
 
 namespace boundlod {
@@ -92,10 +91,8 @@ WriteReport write_scene(const std::filesystem::path& file, const Scene& scene) {
   const std::string ext = lower_extension(file);
   if (ext != ".obj" && ext != ".ply") unknown_format(file, ext, ".obj .ply");
 
-  // Same folder as the target so the rename stays on one file system and is atomic.
-  std::filesystem::path temp = file;
-  temp += ".tmp." + std::to_string(::getpid());
-  std::FILE* out = std::fopen(temp.c_str(), "wb");
+  detail::TempOutput temp(file);
+  std::FILE* out = std::fopen(temp.path().c_str(), "wb");
   if (!out) throw InputError(file.string(), "", std::string("cannot write: ") + std::strerror(errno));
 
   WriteReport report;
@@ -115,16 +112,8 @@ WriteReport write_scene(const std::filesystem::path& file, const Scene& scene) {
     ok = false;
     reason = std::string("write failed: ") + std::strerror(errno);
   }
-  std::error_code ec;
-  if (ok) std::filesystem::rename(temp, file, ec);
-  if (ok && ec) {
-    ok = false;
-    reason = "cannot rename temporary file: " + ec.message();
-  }
-  if (!ok) {
-    std::filesystem::remove(temp, ec);
-    throw InputError(file.string(), "", reason);
-  }
+  if (!ok) throw InputError(file.string(), "", reason);  // ~TempOutput removes the temporary
+  temp.commit();
   return report;
 }
 

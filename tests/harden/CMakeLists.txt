@@ -3,4 +3,6 @@ target_sources(boundlod_tests PRIVATE
   limits_test.cpp
   determinism_test.cpp
   fuzz_regression_test.cpp
+  interrupt_test.cpp
+  cli_determinism_test.cpp
 )

@@ -9,7 +9,9 @@
 #include "boundlod/error.h"
 #include "boundlod/io.h"
 #include "boundlod/measure.h"
+#include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
+#include "io/blpm.h"
 #include "support/models.h"
 
 namespace boundlod {
@@ -84,6 +86,34 @@ TEST(FuzzRegression, RefereeRoundingAtLevelZero) {
               h.a_worst.x, h.a_worst.y, h.a_worst.z);
   EXPECT_LE(h.hausdorff, 1e-10 * (1 + 15));
   EXPECT_EQ(bound_after(r.pm, 0), 0.0);
+}
+
+// Predicted while writing fuzz_blpm (its timeout check would hang on it): a .blpm whose second
+// collapse joins the vertex the first one removed (kept 0 / removed 1, then kept 1 / removed 0)
+// decoded fine, and extract_steps then looped for ever in its union-find (parent[0] = 1,
+// parent[1] = 0). decode_blpm now refuses a collapse that uses a removed vertex.
+TEST(FuzzRegression, BlpmCollapseOfARemovedVertexIsRefused) {
+  PmPart part;
+  part.name = "cycle";
+  part.pm.base.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  part.pm.base.triangles = {{0, 1, 2}, {1, 3, 2}};
+  part.pm.collapses = {{.kept = 0, .removed = 1, .position = {0, 0, 0}, .bound = 0.5, .uv = {}},
+                       {.kept = 1, .removed = 0, .position = {0, 0, 0}, .bound = 0.5, .uv = {}}};
+  part.pm.triangles_after = {2, 1, 1};
+  const std::string bytes = detail::encode_blpm(PmFile{{part}});
+  try {
+    detail::decode_blpm(bytes, "cycle.blpm");
+    ADD_FAILURE() << "a collapse of a removed vertex was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("collapse 1 uses vertex 1, removed by an earlier collapse"),
+              std::string::npos)
+        << e.what();
+  }
+  // The same file with the first collapse alone is valid and extracts.
+  part.pm.collapses.resize(1);
+  part.pm.triangles_after.resize(2);
+  const PmFile one = detail::decode_blpm(detail::encode_blpm(PmFile{{part}}), "one.blpm");
+  EXPECT_EQ(extract_steps(one.parts[0].pm, 1).triangles.size(), 1u);
 }
 
 }  // namespace
