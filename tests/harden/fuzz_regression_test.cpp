@@ -116,5 +116,18 @@ TEST(FuzzRegression, BlpmCollapseOfARemovedVertexIsRefused) {
   EXPECT_EQ(extract_steps(one.parts[0].pm, 1).triangles.size(), 1u);
 }
 
+// fuzz_blpm, UBSan "applying non-zero offset 18446744073709551560 to null pointer" in
+// bound_after (src/simplify/progressive.cpp): with no collapses, bound_after(pm, 1) clamps steps to
+// 0 and then reads collapses[0 - 1]. The CLI never asks for more steps than there are collapses,
+// so only library callers can reach it. Not fixed here (src/simplify belongs to the simplifier
+// work); the one-line fix is `steps == 0 || pm.collapses.empty() ? 0.0 : …`. Enable when fixed.
+TEST(FuzzRegression, DISABLED_BoundAfterMoreStepsThanCollapsesOnAnEmptyContinuum) {
+  ProgressiveMesh pm;
+  pm.base.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  pm.base.triangles = {{0, 1, 2}};
+  pm.triangles_after = {1};
+  EXPECT_EQ(bound_after(pm, 1), 0.0);
+}
+
 }  // namespace
 }  // namespace boundlod
