@@ -231,7 +231,7 @@ std::vector<Tri> assemble(int mode, const std::vector<uint32_t>& v) {
 class SceneBuilder {
  public:
   SceneBuilder(const SourceFile& file, const tinygltf::Model& model, bool apply)
-      : file_(file), model_(model), decoder_(file, model), apply_(apply) {}
+      : model_(model), decoder_(file, model), apply_(apply) {}
 
   Scene build() {
     for (size_t i = 0; i < model_.materials.size(); ++i) scene_.materials.push_back(material(i));
@@ -371,7 +371,6 @@ class SceneBuilder {
     return m;
   }
 
-  const SourceFile& file_;
   const tinygltf::Model& model_;
   GltfDecoder decoder_;
   bool apply_;
