@@ -11,6 +11,7 @@
 #include "boundlod/stats.h"
 #include "mesh/split.h"
 #include "support/models.h"
+#include "support/sanitizer_scale.h"
 
 namespace boundlod {
 namespace {
@@ -136,7 +137,7 @@ void check_model(const char* file, std::vector<double> fractions = {0.5, 0.1, 0.
   auto path = test::model_path(file);
   if (!path) GTEST_SKIP() << file << " not found in " << test::models_dir();
   Mesh m = merge_parts(read_scene(*path));
-  check_levels(file, m, fractions, false, 500000);
+  check_levels(file, m, fractions, false, test::referee_samples(500000));  // 50,000 under ASan
 }
 
 TEST(SimplifyModels, Bunny) { check_model("stanford-bunny.obj"); }
