@@ -418,6 +418,21 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
   return true;
 }
 
+// External buffers are read like every input file (load_source: a regular file within the size
+// limit, InputError otherwise). tinygltf's own ReadWholeFile opens a directory, takes its tellg()
+// of -1 as the size and asks for 2^64−1 bytes (fuzz_gltf: a buffer uri naming a directory gave
+// std::bad_alloc, exit 3 instead of 1).
+bool read_external_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+  try {
+    const SourceFile external = load_source(path);
+    out->assign(external.bytes.begin(), external.bytes.end());
+    return true;
+  } catch (const InputError& e) {
+    if (err) *err += std::string(e.what()) + "\n";
+    return false;
+  }
+}
+
 }  // namespace
 
 Scene read_gltf(const SourceFile& file, bool binary, bool apply_transforms) {
@@ -426,6 +441,8 @@ Scene read_gltf(const SourceFile& file, bool binary, bool apply_transforms) {
   check_json_nesting(file, binary);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
+  loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_external_file, &tinygltf::WriteWholeFile,
+                         nullptr});
   tinygltf::Model model;
   std::string err, warn;
   const std::string base = file.path.parent_path().string();

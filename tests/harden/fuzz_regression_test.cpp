@@ -116,6 +116,25 @@ TEST(FuzzRegression, BlpmCollapseOfARemovedVertexIsRefused) {
   EXPECT_EQ(extract_steps(one.parts[0].pm, 1).triangles.size(), 1u);
 }
 
+// fuzz_gltf, ASan "requested allocation size 0x7fffffffffffffff" in tinygltf::ReadWholeFile: a
+// buffer uri that names a directory ("%%%%data:…" decoded to one) was opened, its tellg() of -1
+// taken as the size, and 2^64−1 bytes requested; outside ASan std::bad_alloc, exit 3. External
+// buffers are now read through load_source (a regular file within the size limit).
+TEST(FuzzRegression, GltfBufferUriNamingADirectoryIsRefused) {
+  const auto dir = test::temp_dir();
+  std::filesystem::create_directories(dir / "sub");
+  for (const std::string uri : {".", "sub"}) {
+    const std::string gltf = R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":12,"uri":")" + uri + R"("}]})";
+    std::ofstream(dir / "buffer_dir.gltf", std::ios::binary) << gltf;
+    try {
+      read_scene(dir / "buffer_dir.gltf");
+      ADD_FAILURE() << uri << ": no InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << uri << ": " << e.what();
+    }
+  }
+}
+
 // fuzz_blpm, UBSan "applying non-zero offset 18446744073709551560 to null pointer" in
 // bound_after (src/simplify/progressive.cpp): with no collapses, bound_after(pm, 1) clamps steps to
 // 0 and then reads collapses[0 - 1]. The CLI never asks for more steps than there are collapses,
