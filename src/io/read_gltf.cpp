@@ -271,7 +271,10 @@ class SceneBuilder {
     on_path_[static_cast<size_t>(index)] = 0;
   }
 
-  void add_mesh(const tinygltf::Node& node, const Mat4& world) {
+  // Not inlined into the recursive visit(): its locals (a Part, names, accessors) would otherwise
+  // sit in every one of up to kMaxNodeDepth frames — ~10 KB each under ASan, past the 8 MB stack
+  // at depth 1000 (Limits.GltfNodesNestedOneHundredThousandDeep overflowed under ASan).
+  [[gnu::noinline]] void add_mesh(const tinygltf::Node& node, const Mat4& world) {
     if (static_cast<size_t>(node.mesh) >= model_.meshes.size())
       decoder_.fail("node '" + node.name + "'", "mesh index out of range");
     const tinygltf::Mesh& mesh = model_.meshes[static_cast<size_t>(node.mesh)];
