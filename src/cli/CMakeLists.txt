@@ -11,6 +11,7 @@ target_sources(boundlod_cli PRIVATE
   cmd_view.cpp
   static_server.cpp
   progress.cpp
+  threads.cpp
 )
 # `boundlod view` serves web/ (viewer/ and node_modules/); this is where it looks last
 # (cmd_view.cpp: after $BOUNDLOD_WEB_DIR and the directory beside the executable).

@@ -12,6 +12,7 @@
 #include "boundlod/measure.h"
 #include "boundlod/simplify.h"
 #include "cli/commands.h"
+#include "cli/threads.h"
 
 namespace boundlod::cli {
 namespace {
@@ -20,6 +21,7 @@ struct DemoArgs {
   int resolution = 120;
   std::string out_dir = "boundlod-demo";
   bool keep_uvs = false;  // §6: UVs through the mapping, seams as shared borders, texture bound
+  int threads = 0;
 };
 
 int run_demo(const DemoArgs& args) {
@@ -64,7 +66,11 @@ void add_demo_command(CLI::App& app, Context& ctx) {
       ->check(CLI::Range(8, 2000));
   cmd->add_option("--out", args.out_dir, "Folder for the LOD files");
   cmd->add_flag("--keep-uvs", args.keep_uvs, "Carry the torus's UVs (seams as shared borders) and report the texture bound");
-  cmd->callback([&ctx] { ctx.exit_code = run_demo(args); });
+  add_threads_option(cmd, args.threads);  // the referee's sampling runs in parallel
+  cmd->callback([&ctx] {
+    const ThreadLimit limit(args.threads);
+    ctx.exit_code = run_demo(args);
+  });
 }
 
 }  // namespace boundlod::cli

@@ -231,7 +231,7 @@ std::vector<Tri> assemble(int mode, const std::vector<uint32_t>& v) {
 class SceneBuilder {
  public:
   SceneBuilder(const SourceFile& file, const tinygltf::Model& model, bool apply)
-      : file_(file), model_(model), decoder_(file, model), apply_(apply) {}
+      : model_(model), decoder_(file, model), apply_(apply) {}
 
   Scene build() {
     for (size_t i = 0; i < model_.materials.size(); ++i) scene_.materials.push_back(material(i));
@@ -271,7 +271,10 @@ class SceneBuilder {
     on_path_[static_cast<size_t>(index)] = 0;
   }
 
-  void add_mesh(const tinygltf::Node& node, const Mat4& world) {
+  // Not inlined into the recursive visit(): its locals (a Part, names, accessors) would otherwise
+  // sit in every one of up to kMaxNodeDepth frames — ~10 KB each under ASan, past the 8 MB stack
+  // at depth 1000 (Limits.GltfNodesNestedOneHundredThousandDeep overflowed under ASan).
+  [[gnu::noinline]] void add_mesh(const tinygltf::Node& node, const Mat4& world) {
     if (static_cast<size_t>(node.mesh) >= model_.meshes.size())
       decoder_.fail("node '" + node.name + "'", "mesh index out of range");
     const tinygltf::Mesh& mesh = model_.meshes[static_cast<size_t>(node.mesh)];
@@ -371,7 +374,6 @@ class SceneBuilder {
     return m;
   }
 
-  const SourceFile& file_;
   const tinygltf::Model& model_;
   GltfDecoder decoder_;
   bool apply_;
@@ -419,6 +421,21 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
   return true;
 }
 
+// External buffers are read like every input file (load_source: a regular file within the size
+// limit, InputError otherwise). tinygltf's own ReadWholeFile opens a directory, takes its tellg()
+// of -1 as the size and asks for 2^64−1 bytes (fuzz_gltf: a buffer uri naming a directory gave
+// std::bad_alloc, exit 3 instead of 1).
+bool read_external_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+  try {
+    const SourceFile external = load_source(path);
+    out->assign(external.bytes.begin(), external.bytes.end());
+    return true;
+  } catch (const InputError& e) {
+    if (err) *err += std::string(e.what()) + "\n";
+    return false;
+  }
+}
+
 }  // namespace
 
 Scene read_gltf(const SourceFile& file, bool binary, bool apply_transforms) {
@@ -427,6 +444,8 @@ Scene read_gltf(const SourceFile& file, bool binary, bool apply_transforms) {
   check_json_nesting(file, binary);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
+  loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_external_file, &tinygltf::WriteWholeFile,
+                         nullptr});
   tinygltf::Model model;
   std::string err, warn;
   const std::string base = file.path.parent_path().string();

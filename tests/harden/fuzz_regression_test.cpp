@@ -9,7 +9,9 @@
 #include "boundlod/error.h"
 #include "boundlod/io.h"
 #include "boundlod/measure.h"
+#include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
+#include "io/blpm.h"
 #include "support/models.h"
 
 namespace boundlod {
@@ -84,6 +86,64 @@ TEST(FuzzRegression, RefereeRoundingAtLevelZero) {
               h.a_worst.x, h.a_worst.y, h.a_worst.z);
   EXPECT_LE(h.hausdorff, 1e-10 * (1 + 15));
   EXPECT_EQ(bound_after(r.pm, 0), 0.0);
+}
+
+// Predicted while writing fuzz_blpm (its timeout check would hang on it): a .blpm whose second
+// collapse joins the vertex the first one removed (kept 0 / removed 1, then kept 1 / removed 0)
+// decoded fine, and extract_steps then looped for ever in its union-find (parent[0] = 1,
+// parent[1] = 0). decode_blpm now refuses a collapse that uses a removed vertex.
+TEST(FuzzRegression, BlpmCollapseOfARemovedVertexIsRefused) {
+  PmPart part;
+  part.name = "cycle";
+  part.pm.base.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  part.pm.base.triangles = {{0, 1, 2}, {1, 3, 2}};
+  part.pm.collapses = {{.kept = 0, .removed = 1, .position = {0, 0, 0}, .bound = 0.5},
+                       {.kept = 1, .removed = 0, .position = {0, 0, 0}, .bound = 0.5}};
+  part.pm.triangles_after = {2, 1, 1};
+  const std::string bytes = detail::encode_blpm(PmFile{{part}});
+  try {
+    detail::decode_blpm(bytes, "cycle.blpm");
+    ADD_FAILURE() << "a collapse of a removed vertex was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("collapse 1 uses vertex 1, removed by an earlier collapse"),
+              std::string::npos)
+        << e.what();
+  }
+  // The same file with the first collapse alone is valid and extracts.
+  part.pm.collapses.resize(1);
+  part.pm.triangles_after.resize(2);
+  const PmFile one = detail::decode_blpm(detail::encode_blpm(PmFile{{part}}), "one.blpm");
+  EXPECT_EQ(extract_steps(one.parts[0].pm, 1).triangles.size(), 1u);
+}
+
+// fuzz_gltf, ASan "requested allocation size 0x7fffffffffffffff" in tinygltf::ReadWholeFile: a
+// buffer uri that names a directory ("%%%%data:…" decoded to one) was opened, its tellg() of -1
+// taken as the size, and 2^64−1 bytes requested; outside ASan std::bad_alloc, exit 3. External
+// buffers are now read through load_source (a regular file within the size limit).
+TEST(FuzzRegression, GltfBufferUriNamingADirectoryIsRefused) {
+  const auto dir = test::temp_dir();
+  std::filesystem::create_directories(dir / "sub");
+  for (const std::string uri : {".", "sub"}) {
+    const std::string gltf = R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":12,"uri":")" + uri + R"("}]})";
+    std::ofstream(dir / "buffer_dir.gltf", std::ios::binary) << gltf;
+    try {
+      read_scene(dir / "buffer_dir.gltf");
+      ADD_FAILURE() << uri << ": no InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << uri << ": " << e.what();
+    }
+  }
+}
+
+// fuzz_blpm, UBSan "applying non-zero offset 18446744073709551560 to null pointer" in
+// bound_after (src/simplify/progressive.cpp): with no collapses, bound_after(pm, 1) clamped steps
+// to 0 only inside the index and read collapses[0 - 1]. Fixed: steps are clamped first.
+TEST(FuzzRegression, BoundAfterMoreStepsThanCollapsesOnAnEmptyContinuum) {
+  ProgressiveMesh pm;
+  pm.base.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  pm.base.triangles = {{0, 1, 2}};
+  pm.triangles_after = {1};
+  EXPECT_EQ(bound_after(pm, 1), 0.0);
 }
 
 }  // namespace
