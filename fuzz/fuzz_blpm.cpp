@@ -7,7 +7,7 @@
 // Contract checked for a file that decodes: it is everything later stages need — every level of
 // every part can be extracted (extract_steps terminates; its triangles index its positions, which
 // are finite; it has no more triangles than the base), steps_for_triangles / bound_after stay in
-// range, and encoding the result gives back exactly the bytes that were read. Any exception other
+// range, and encoding the result is a fixed point (it decodes and encodes back to itself). Any exception other
 // than InputError, sanitizer report, timeout or abort() is a finding.
 #include <algorithm>
 #include <cmath>
@@ -43,14 +43,28 @@ void check_level(const ProgressiveMesh& pm, size_t steps) {
   if (!(bound_after(pm, steps) >= 0)) fail("negative or NaN bound");
 }
 
+uint32_t file_version(std::string_view bytes) {
+  uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v |= uint32_t{static_cast<uint8_t>(bytes[4 + i])} << (8 * i);
+  return v;
+}
+
 void check_file(const PmFile& file, std::string_view bytes) {
-  if (detail::encode_blpm(file) != bytes) fail("re-encoding the decoded file gives other bytes");
+  // Encoding is a fixed point after one decode: the encoding of what was read decodes and encodes
+  // back to itself. (Byte equality with the input itself is too strict: version 1 files are
+  // written as version 2, and version 2's attribute block has equivalent encodings that the
+  // decoder accepts — noted in docs/hardening.md.)
+  const std::string again = detail::encode_blpm(file);
+  if (detail::encode_blpm(detail::decode_blpm(again, "again.blpm")) != again)
+    fail("the encoding of a decoded file does not re-encode to itself");
+  if (file_version(bytes) == 1 && detail::decode_blpm(again, "again.blpm").parts.size() != file.parts.size())
+    fail("an upgraded file lost parts");
   for (const PmPart& part : file.parts) {
     const ProgressiveMesh& pm = part.pm;
     const size_t n = pm.collapses.size();
-    // k ≤ n only: with no collapses at all, bound_after(pm, 1) reads collapses[-1] (found by this
-    // target in src/simplify/progressive.cpp; FuzzRegression.DISABLED_BoundAfterMoreSteps…).
-    for (size_t k : {size_t{0}, std::min<size_t>(1, n), n / 2, n}) check_level(pm, k);
+    // Also one step past the end: bound_after once read collapses[-1] on an empty continuum
+    // (FuzzRegression.BoundAfterMoreStepsThanCollapsesOnAnEmptyContinuum).
+    for (size_t k : {size_t{0}, std::min<size_t>(1, n), n / 2, n, n + 1}) check_level(pm, k);
     for (uint32_t target : {0u, pm.triangles_after.front() / 2, 0xffffffffu})
       if (steps_for_triangles(pm, target) > n) fail("steps_for_triangles beyond the last collapse");
   }

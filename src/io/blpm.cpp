@@ -17,7 +17,7 @@ namespace boundlod::detail {
 namespace {
 
 constexpr char kMagic[4] = {'B', 'L', 'P', 'M'};
-constexpr uint32_t kVersion = 2;  // 2 adds the attribute block (docs/blpm.md); 1 is still read
+constexpr uint32_t kVersion = detail::kBlpmVersion;  // 2 adds the attribute block; 1 is still read
 constexpr size_t kHeaderBytes = 32;
 // name length + material length + transform + the four counts + triangles_after[0]
 constexpr uint64_t kMinPartBytes = 4 + 4 + 16 * 8 + 4 * 4 + 4;

@@ -2,6 +2,7 @@
 // shared by the writers in this folder (internal).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -13,6 +14,8 @@ namespace boundlod::detail {
 // FNV-1a, 64 bits, over `bytes` (the .blpm checksum).
 uint64_t fnv1a64(std::string_view bytes);
 
+// The version encode_blpm writes; decode_blpm also reads version 1 (docs/blpm.md).
+inline constexpr uint32_t kBlpmVersion = 2;
 std::string encode_blpm(const PmFile& file);
 // Validates everything before use; a problem is an InputError naming `name` and the byte offset.
 PmFile decode_blpm(std::string_view bytes, const std::string& name);
