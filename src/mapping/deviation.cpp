@@ -46,6 +46,21 @@ void BoxConstraints::build(const std::vector<CellPoint>& points, const std::vect
   }
 }
 
+namespace {
+
+// Grows every new box by the rounding slack on each side; returns the largest bound among them.
+double grow_by_slack(std::vector<Box>& new_boxes, double slack) {
+  double worst = 0;
+  for (Box& b : new_boxes) {
+    b.lo = b.lo - Vec3{slack, slack, slack};
+    b.hi = b.hi + Vec3{slack, slack, slack};
+    worst = std::max(worst, farthest_corner(b));
+  }
+  return worst;
+}
+
+}  // namespace
+
 double BoxConstraints::boxes_at(Vec3 d, double t, double slack, std::vector<Box>& new_boxes) const {
   new_boxes.assign(new_count_, Box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
   for (const Entry& e : entries_) {
@@ -54,13 +69,7 @@ double BoxConstraints::boxes_at(Vec3 d, double t, double slack, std::vector<Box>
     const Vec3 offset = -(e.base + (e.slope * t) * d);
     grow_to_contain(new_boxes[e.new_tri], e.old_union, offset);
   }
-  double worst = 0;
-  for (Box& b : new_boxes) {
-    b.lo = b.lo - Vec3{slack, slack, slack};
-    b.hi = b.hi + Vec3{slack, slack, slack};
-    worst = std::max(worst, farthest_corner(b));
-  }
-  return worst;
+  return grow_by_slack(new_boxes, slack);
 }
 
 double BoxConstraints::bound_at(Vec3 d, double t, double slack) const {
@@ -82,13 +91,7 @@ double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, c
     const Vec3 offset = -(p.base + (p.slope * t) * d);
     for (uint64_t nm = p.new_mask; nm; nm &= nm - 1) grow_to_contain(new_boxes[__builtin_ctzll(nm)], u, offset);
   }
-  double worst = 0;
-  for (Box& b : new_boxes) {
-    b.lo = b.lo - Vec3{slack, slack, slack};
-    b.hi = b.hi + Vec3{slack, slack, slack};
-    worst = std::max(worst, farthest_corner(b));
-  }
-  return worst;
+  return grow_by_slack(new_boxes, slack);
 }
 
 double minimise_box_bound(const BoxConstraints& c, Vec3 d, double t0, double t_ground, double slack) {

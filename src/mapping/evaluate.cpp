@@ -122,7 +122,7 @@ Reject prepare(const MeshView& mesh, uint32_t h, Local& L, bool& used_lp) {
 // vertex, open ones (at a border) sweep certainly less than 2π.
 bool fans_once(const Local& L) {
   auto once = [&](const std::vector<int>& fan, int center, bool border) {
-    return border ? fan_ok(fan_angle_sum(L.nb.old_tris, fan, center, L.q.data()), false)
+    return border ? open_fan_ok(fan_angle_sum(L.nb.old_tris, fan, center, L.q.data()))
                   : fan_winding(L.nb.old_tris, fan, center, L.q.data()) == 1;
   };
   return once(L.nb.fan_a, 0, L.a_border) && once(L.nb.fan_b, 1, L.b_border);

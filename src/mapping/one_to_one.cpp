@@ -49,14 +49,7 @@ int fan_winding(const std::vector<std::array<int, 3>>& tris, const std::vector<i
   return k;
 }
 
-bool covers_once(double angle_sum) {
-  // Positive orientation makes every angle lie in (0, π) and the sum an exact multiple 2πk of
-  // the full turn; atan2's error (a few ulps per triangle) cannot bridge the gap to 3π.
-  return angle_sum > std::numbers::pi && angle_sum < 3 * std::numbers::pi;
-}
-
-bool fan_ok(double angle_sum, bool closed) {
-  if (closed) return covers_once(angle_sum);
+bool open_fan_ok(double angle_sum) {
   // Every angle is in (0, π); rounding is ~1e-15, far inside the margin kept from 2π.
   return angle_sum > 0 && angle_sum < 2 * std::numbers::pi - 1e-9;
 }
@@ -79,7 +72,7 @@ bool new_fan_valid(Vec2 p, const Vec2* ring_q, int m, bool closed) {
       sum += std::atan2(cross(x, y), dot(x, y));
     }
   }
-  return closed ? winding == 1 : fan_ok(sum, false);
+  return closed ? winding == 1 : open_fan_ok(sum);
 }
 
 }  // namespace boundlod

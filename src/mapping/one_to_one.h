@@ -32,12 +32,9 @@ double fan_angle_sum(const std::vector<std::array<int, 3>>& tris, const std::vec
 // of Lemma A.4 exactly: no trigonometry, no rounding.
 int fan_winding(const std::vector<std::array<int, 3>>& tris, const std::vector<int>& fan, int center, const Vec2* q);
 
-// True iff the sum is 2π (covers once) rather than a multiple 2πk, k ≥ 2.
-bool covers_once(double angle_sum);
-
-// A fan around a vertex covers its angle space without overlap: 2π for a closed fan (interior
-// vertex), certainly less than 2π for an open one (border vertex, §5.4).
-bool fan_ok(double angle_sum, bool closed);
+// An open fan (at a border vertex, §5.4) of positively oriented triangles does not overlap
+// itself: its angles sum to certainly less than 2π. (Closed fans: fan_winding == 1.)
+bool open_fan_ok(double angle_sum);
 
 // The new fan (p, ring[j], ring[j+1]) — j < m for a closed ring, j < m − 1 for an open one:
 // positively oriented, well-shaped, not overlapping itself.
