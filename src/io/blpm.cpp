@@ -173,6 +173,11 @@ void decode_attributes(Reader& r, ProgressiveMesh& pm, const std::string& label)
   const uint32_t flags = r.u32();
   if (flags & ~uint32_t{7}) r.fail(flags_at, label + ": unknown attribute flags " + std::to_string(flags));
   const size_t triangles = pm.base.triangles.size();
+  // The encoder flags a channel only when the base has triangles carrying it (Mesh::has_uvs and
+  // the others): a flag on a part without triangles would decode to a mesh that re-encodes
+  // differently (docs/hardening.md, finding 8).
+  if (flags != 0 && triangles == 0)
+    r.fail(flags_at, label + ": attribute channels on a part without triangles");
   if (flags & kHasUv) decode_channel(r, pm.base.uvs, pm.base.uv_triangles, 2, triangles, label);
   if (flags & kHasNormal) decode_channel(r, pm.base.normals, pm.base.normal_triangles, 3, triangles, label);
   if (flags & kHasColor) decode_channel(r, pm.base.colors, pm.base.color_triangles, 4, triangles, label);

@@ -116,6 +116,35 @@ TEST(FuzzRegression, BlpmCollapseOfARemovedVertexIsRefused) {
   EXPECT_EQ(extract_steps(one.parts[0].pm, 1).triangles.size(), 1u);
 }
 
+// fuzz_blpm (session 2, finding 8): a version-2 part with no triangles and an attribute channel
+// flagged decoded to a mesh whose channel the encoder drops (it flags a channel only when triangles
+// carry it), so the file did not re-encode to itself. Such a part is now refused.
+TEST(FuzzRegression, BlpmAttributeChannelOnAPartWithoutTrianglesIsRefused) {
+  PmPart part;
+  part.name = "empty";
+  part.pm.base.positions = {{0, 0, 0}};
+  part.pm.triangles_after = {0};
+  std::string bytes = detail::encode_blpm(PmFile{{part}});
+  // The part ends with the attribute block: flags, no texture bounds (no collapses), 0 updates.
+  // Flag normals with zero values, then fix the header's length and checksum.
+  ASSERT_GE(bytes.size(), 8u);
+  const size_t flags_at = bytes.size() - 8;
+  ASSERT_EQ(bytes.substr(flags_at), std::string(8, '\0'));
+  bytes.replace(flags_at, 8, std::string("\x02\0\0\0\0\0\0\0\0\0\0\0", 12));
+  auto put_u64 = [&bytes](size_t at, uint64_t v) {
+    for (int i = 0; i < 8; ++i) bytes[at + i] = static_cast<char>((v >> (8 * i)) & 0xff);
+  };
+  put_u64(16, bytes.size() - 32);  // payload length
+  put_u64(24, detail::fnv1a64(std::string_view(bytes).substr(32)));
+  try {
+    detail::decode_blpm(bytes, "empty.blpm");
+    ADD_FAILURE() << "an attribute channel on a part without triangles was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("attribute channels on a part without triangles"), std::string::npos)
+        << e.what();
+  }
+}
+
 // fuzz_gltf, ASan "requested allocation size 0x7fffffffffffffff" in tinygltf::ReadWholeFile: a
 // buffer uri that names a directory ("%%%%data:…" decoded to one) was opened, its tellg() of -1
 // taken as the size, and 2^64−1 bytes requested; outside ASan std::bad_alloc, exit 3. External
