@@ -12,6 +12,7 @@
 #include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
 #include "io/blpm.h"
+#include "support/blpm_bytes.h"
 #include "support/models.h"
 
 namespace boundlod {
@@ -131,11 +132,7 @@ TEST(FuzzRegression, BlpmAttributeChannelOnAPartWithoutTrianglesIsRefused) {
   const size_t flags_at = bytes.size() - 8;
   ASSERT_EQ(bytes.substr(flags_at), std::string(8, '\0'));
   bytes.replace(flags_at, 8, std::string("\x02\0\0\0\0\0\0\0\0\0\0\0", 12));
-  auto put_u64 = [&bytes](size_t at, uint64_t v) {
-    for (int i = 0; i < 8; ++i) bytes[at + i] = static_cast<char>((v >> (8 * i)) & 0xff);
-  };
-  put_u64(16, bytes.size() - 32);  // payload length
-  put_u64(24, detail::fnv1a64(std::string_view(bytes).substr(32)));
+  test::reseal_blpm(bytes);
   try {
     detail::decode_blpm(bytes, "empty.blpm");
     ADD_FAILURE() << "an attribute channel on a part without triangles was accepted";

@@ -12,6 +12,7 @@
 #include "boundlod/pm_file.h"
 #include "io/blpm.h"
 #include "lod/lod_test_util.h"
+#include "support/blpm_bytes.h"
 #include "support/models.h"
 
 namespace boundlod {
@@ -148,8 +149,7 @@ TEST(Blpm, BadIndicesAndHugeCountsAreRejectedBeforeUse) {
   const size_t name_len = 5, material_len = 5;
   const size_t counts = 32 + 4 + name_len + 4 + material_len + 128 + 4;
   for (int i = 0; i < 4; ++i) bytes[counts + static_cast<size_t>(i)] = static_cast<char>(0xff);
-  const uint64_t sum = detail::fnv1a64(std::string_view(bytes).substr(32));
-  for (int i = 0; i < 8; ++i) bytes[24 + static_cast<size_t>(i)] = static_cast<char>((sum >> (8 * i)) & 0xff);
+  test::reseal_blpm(bytes);
   try {
     detail::decode_blpm(bytes, "t");
     FAIL();
@@ -186,9 +186,7 @@ TEST(Blpm, Version2KeepsAttributesAndVersion1IsStillRead) {
   const size_t block = 4 + 8 * plain.parts[0].pm.collapses.size() + 4;
   std::string v1 = v2.substr(0, v2.size() - block);
   v1[4] = 1;
-  const uint64_t payload = v1.size() - 32, sum = detail::fnv1a64(std::string_view(v1).substr(32));
-  for (int i = 0; i < 8; ++i) v1[16 + i] = static_cast<char>((payload >> (8 * i)) & 0xff);
-  for (int i = 0; i < 8; ++i) v1[24 + i] = static_cast<char>((sum >> (8 * i)) & 0xff);
+  test::reseal_blpm(v1);
   const PmFile old = detail::decode_blpm(v1, "v1.blpm");
   EXPECT_EQ(old.parts[0].pm.collapses.size(), plain.parts[0].pm.collapses.size());
   EXPECT_EQ(extract_steps(old.parts[0].pm, 10).triangles, extract_steps(plain.parts[0].pm, 10).triangles);
