@@ -411,7 +411,11 @@ namespace {
 // max_k |m_k t + b_k|, the function of §5.2.
 double max_abs_affine(const double* m, const double* b, int n, double t) {
   double z = 0;
-  for (int k = 0; k < n; ++k) z = std::fmax(z, std::fabs(m[k] * t + b[k]));
+  for (int k = 0; k < n; ++k) {
+    // fmax without the libm call: a NaN term is skipped, as fmax(z, NaN) = z.
+    const double v = std::fabs(m[k] * t + b[k]);
+    if (v > z) z = v;
+  }
   return z;
 }
 
@@ -530,7 +534,10 @@ MinimaxResult minimize_max_abs_affine_envelope(const double* m, const double* b,
   // Flat minimum reaching below the smallest root: the convention (lp.h) is the smallest root.
   double smallest_root = HUGE_VAL;
   for (int k = 0; k < n; ++k)
-    if (m[k] != 0) smallest_root = std::fmin(smallest_root, -b[k] / m[k]);
+    if (m[k] != 0) {
+      const double root = -b[k] / m[k];
+      if (root < smallest_root) smallest_root = root;  // fmin without the libm call (NaN skipped)
+    }
   t = std::fmax(t, smallest_root);
   result.t = t;
   result.z = max_abs_affine(m, b, n, t);

@@ -17,25 +17,8 @@
 #include "geom/tolerances.h"
 
 namespace boundlod::geom {
-namespace {
-
-// Smallest double > x for finite x >= 0; +inf and NaN are returned unchanged.
-double next_up(double x) {
-  if (!(x < std::numeric_limits<double>::infinity())) return x;
-  return std::bit_cast<double>(std::bit_cast<uint64_t>(x) + 1);
-}
-
-BoundedValue bounded(double value, double relative_part, double guard) {
-  return {value, next_up(relative_part + guard)};
-}
-
-}  // namespace
-
-Sign sign_of(BoundedValue v) {
-  if (v.value > v.error) return Sign::Positive;
-  if (-v.value > v.error) return Sign::Negative;
-  return Sign::Uncertain;
-}
+using detail::bounded;
+using detail::next_up;
 
 Sign sign_with_margin(BoundedValue v, double margin) {
   assert(margin >= 0);
@@ -44,19 +27,6 @@ Sign sign_with_margin(BoundedValue v, double margin) {
   if (v.value > threshold) return Sign::Positive;
   if (-v.value > threshold) return Sign::Negative;
   return Sign::Uncertain;
-}
-
-Sign orient2d(Vec2 a, Vec2 b, Vec2 c) {
-  const double detleft = (a.x - c.x) * (b.y - c.y);
-  const double detright = (a.y - c.y) * (b.x - c.x);
-  const double det = detleft - detright;
-  // Shortcut (Shewchuk): when the two products are nonzero with opposite signs, no cancellation
-  // is possible. Rounding never flips the sign of a nonzero difference or product, so the signs
-  // of the computed products are the exact ones and det has the sign of detleft.
-  if ((detleft > 0 && detright < 0) || (detleft < 0 && detright > 0))
-    return detleft > 0 ? Sign::Positive : Sign::Negative;
-  const double permanent = std::fabs(detleft) + std::fabs(detright);
-  return sign_of(bounded(det, kOrient2dErrBound * permanent, kOrient2dUnderflowGuard));
 }
 
 Sign orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {

@@ -19,7 +19,13 @@
 // Non-finite inputs or overflow produce Uncertain (the comparisons involve NaN or inf).
 #pragma once
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
 #include "boundlod/mesh.h"
+#include "geom/tolerances.h"
 
 namespace boundlod::geom {
 
@@ -32,7 +38,7 @@ struct BoundedValue {
 };
 
 // Positive if value > error, Negative if -value > error, else Uncertain.
-Sign sign_of(BoundedValue v);
+inline Sign sign_of(BoundedValue v);
 
 // Sign relative to a margin >= 0: Positive only if the exact value is certainly > margin,
 // Negative only if it is certainly < -margin, else Uncertain. Use it when the inputs themselves
@@ -40,8 +46,8 @@ Sign sign_of(BoundedValue v);
 Sign sign_with_margin(BoundedValue v, double margin);
 
 // Sign of (b - a) x (c - a): Positive when a, b, c turn counter-clockwise.
-// Filter: Shewchuk's orient2d stage A (tolerances.h, kOrient2dErrBound).
-Sign orient2d(Vec2 a, Vec2 b, Vec2 c);
+// Filter: Shewchuk's orient2d stage A (tolerances.h, kOrient2dErrBound). Defined inline below.
+inline Sign orient2d(Vec2 a, Vec2 b, Vec2 c);
 
 // Sign of ((b - a) x (c - a)) . (d - a): Positive when d lies on the side of the plane abc that
 // the normal of the counter-clockwise triangle abc points to. (This is minus Shewchuk's orient3d.)
@@ -57,5 +63,44 @@ Sign sign_of_dot(Vec3 a, Vec3 b);
 // "a . p <= c" are sign_of_affine(a, p, n, -c): Negative means strictly inside.
 BoundedValue affine_bounded(const double* a, const double* x, int n, double c);
 Sign sign_of_affine(const double* a, const double* x, int n, double c);
+
+// ---- Inline definitions. The overlay calls orient2d about a hundred times per evaluated collapse
+// (§7.1's hot path); out of line, the call itself cost a fifth of the predicate.
+
+namespace detail {
+
+// Smallest double > x for finite x >= 0; +inf and NaN are returned unchanged.
+inline double next_up(double x) {
+  if (!(x < std::numeric_limits<double>::infinity())) return x;
+  return std::bit_cast<double>(std::bit_cast<uint64_t>(x) + 1);
+}
+
+// The bound of a predicate: next_up(relative_part + guard), where relative_part =
+// fl(constant * permanent) is Shewchuk's / Higham's bound, which already accounts for computing
+// the permanent in floating point; next_up makes the final addition round upwards.
+inline BoundedValue bounded(double value, double relative_part, double guard) {
+  return {value, next_up(relative_part + guard)};
+}
+
+}  // namespace detail
+
+inline Sign sign_of(BoundedValue v) {
+  if (v.value > v.error) return Sign::Positive;
+  if (-v.value > v.error) return Sign::Negative;
+  return Sign::Uncertain;
+}
+
+inline Sign orient2d(Vec2 a, Vec2 b, Vec2 c) {
+  const double detleft = (a.x - c.x) * (b.y - c.y);
+  const double detright = (a.y - c.y) * (b.x - c.x);
+  const double det = detleft - detright;
+  // Shortcut (Shewchuk): when the two products are nonzero with opposite signs, no cancellation
+  // is possible. Rounding never flips the sign of a nonzero difference or product, so the signs
+  // of the computed products are the exact ones and det has the sign of detleft.
+  if ((detleft > 0 && detright < 0) || (detleft < 0 && detright > 0))
+    return detleft > 0 ? Sign::Positive : Sign::Negative;
+  const double permanent = std::fabs(detleft) + std::fabs(detright);
+  return sign_of(detail::bounded(det, kOrient2dErrBound * permanent, kOrient2dUnderflowGuard));
+}
 
 }  // namespace boundlod::geom

@@ -22,7 +22,7 @@ struct NewTri {
 
 NewTri new_tri(const OverlayInput& in, int j) {
   const int m = in.nb->ring_size();
-  return {2 + j, 2 + (j + 1) % m};
+  return {2 + j, j + 1 == m ? 2 : 3 + j};  // (no division: this runs per cell point)
 }
 
 uint64_t bit(int i) { return uint64_t{1} << i; }
@@ -33,7 +33,7 @@ uint64_t new_tris_at_ring(const EdgeNeighborhood& nb, int j) {
   const int m = nb.ring_size(), n = nb.new_count();
   uint64_t mask = 0;
   if (j < n) mask |= bit(j);
-  if (nb.closed) mask |= bit((j + m - 1) % m);
+  if (nb.closed) mask |= bit(j == 0 ? m - 1 : j - 1);
   else if (j >= 1) mask |= bit(j - 1);
   return mask;
 }
@@ -211,10 +211,11 @@ uint64_t walk_wedges(int j0, int j1, bool end_wedge, bool ccw, int m) {
   int w = j0;
   for (int steps = 0; steps < m; ++steps) {
     if (end_wedge && w == j1) break;
-    const int spoke = ccw ? (w + 1) % m : w;  // the spoke through which the walk leaves wedge w
+    const int next = w + 1 == m ? 0 : w + 1;
+    const int spoke = ccw ? next : w;  // the spoke through which the walk leaves wedge w
     if (!end_wedge && spoke == j1) break;     // reached the end vertex's own spoke
     mask |= bit(spoke);
-    w = ccw ? (w + 1) % m : (w + m - 1) % m;
+    w = ccw ? next : (w == 0 ? m - 1 : w - 1);
   }
   return mask;
 }
@@ -243,7 +244,10 @@ uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t
   const bool ccw = turn == Sign::Positive;
   auto bounding = [m](uint64_t ws) {
     uint64_t mask = 0;
-    for (; ws; ws &= ws - 1) mask |= bit(__builtin_ctzll(ws)) | bit((__builtin_ctzll(ws) + 1) % m);
+    for (; ws; ws &= ws - 1) {
+      const int w = __builtin_ctzll(ws);
+      mask |= bit(w) | bit(w + 1 == m ? 0 : w + 1);
+    }
     return mask;
   };
   // e.x0 is a or b (every old interior edge has one of them); e.x1 is b or a ring vertex.
