@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <system_error>
+#include <vector>
 
 namespace boundlod::test {
 
@@ -17,12 +19,44 @@ std::optional<std::filesystem::path> model_path(const std::string& name) {
   return std::nullopt;
 }
 
+namespace {
+
+// Removes a test's temporary directories when it ends without failing, so a run of the suite
+// leaves nothing in /tmp; a failing test keeps them for inspection.
+class TempDirCleaner : public ::testing::EmptyTestEventListener {
+ public:
+  void add(const std::filesystem::path& dir) { dirs_.push_back(dir); }
+  void OnTestEnd(const ::testing::TestInfo& info) override {
+    if (!info.result()->Failed()) {
+      std::error_code ignored;
+      for (const auto& dir : dirs_) std::filesystem::remove_all(dir, ignored);
+    }
+    dirs_.clear();
+  }
+
+ private:
+  std::vector<std::filesystem::path> dirs_;
+};
+
+TempDirCleaner& cleaner() {
+  // Registered on first use; gtest owns and deletes the listener.
+  static TempDirCleaner* instance = [] {
+    auto* c = new TempDirCleaner;
+    ::testing::UnitTest::GetInstance()->listeners().Append(c);
+    return c;
+  }();
+  return *instance;
+}
+
+}  // namespace
+
 std::filesystem::path temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "boundlod";
   auto dir = std::filesystem::temp_directory_path() / ("boundlod_test_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  if (info) cleaner().add(dir);
   return dir;
 }
 

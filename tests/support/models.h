@@ -14,7 +14,7 @@ std::filesystem::path models_dir();
 // The path of `name` (e.g. "stanford-bunny.obj") if it exists.
 std::optional<std::filesystem::path> model_path(const std::string& name);
 
-// A fresh empty temporary directory for this test.
+// A fresh empty temporary directory for this test, removed when the test ends unless it failed.
 std::filesystem::path temp_dir();
 
 }  // namespace boundlod::test
