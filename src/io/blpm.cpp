@@ -175,7 +175,7 @@ void decode_attributes(Reader& r, ProgressiveMesh& pm, const std::string& label)
   const size_t triangles = pm.base.triangles.size();
   // The encoder flags a channel only when the base has triangles carrying it (Mesh::has_uvs and
   // the others): a flag on a part without triangles would decode to a mesh that re-encodes
-  // differently (docs/hardening.md, finding 8).
+  // differently (docs/hardening.md, finding 9).
   if (flags != 0 && triangles == 0)
     r.fail(flags_at, label + ": attribute channels on a part without triangles");
   if (flags & kHasUv) decode_channel(r, pm.base.uvs, pm.base.uv_triangles, 2, triangles, label);

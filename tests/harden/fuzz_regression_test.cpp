@@ -117,7 +117,7 @@ TEST(FuzzRegression, BlpmCollapseOfARemovedVertexIsRefused) {
   EXPECT_EQ(extract_steps(one.parts[0].pm, 1).triangles.size(), 1u);
 }
 
-// fuzz_blpm (session 2, finding 8): a version-2 part with no triangles and an attribute channel
+// fuzz_blpm (session 2, finding 9): a version-2 part with no triangles and an attribute channel
 // flagged decoded to a mesh whose channel the encoder drops (it flags a channel only when triangles
 // carry it), so the file did not re-encode to itself. Such a part is now refused.
 TEST(FuzzRegression, BlpmAttributeChannelOnAPartWithoutTrianglesIsRefused) {
