@@ -2,7 +2,9 @@
 // with explicit bounds checks, and the node tree of the default scene is walked for transforms.
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string_view>
 
@@ -416,6 +418,27 @@ void check_json_nesting(const SourceFile& file, bool binary) {
   check_json_depth(file, bytes.substr(20, length), 20);
 }
 
+// The BIN chunk of a .glb must lie within the file. tinygltf 2.7's own check forgets the chunk's
+// 8-byte header, so a length up to 8 bytes too long passed and the buffer was copied from past the
+// end of the input (fuzz_glb: ASan heap-buffer-overflow in LoadBinaryFromMemory). The rest of
+// the container (magic, version, JSON chunk) tinygltf checks correctly.
+void check_glb_bin_chunk(const SourceFile& file) {
+  const std::string_view bytes = file.bytes;
+  if (bytes.size() < 20) return;
+  uint32_t length = 0, json_length = 0;
+  std::memcpy(&length, bytes.data() + 8, 4);
+  std::memcpy(&json_length, bytes.data() + 12, 4);
+  const uint64_t end = std::min<uint64_t>(length, bytes.size());  // tinygltf refuses length > size
+  const uint64_t bin_at = 20ull + json_length;
+  if (bin_at + 8 > end) return;  // no room for a BIN chunk header: tinygltf decides
+  uint32_t bin_length = 0;
+  std::memcpy(&bin_length, bytes.data() + bin_at, 4);
+  if (bin_at + 8 + bin_length > end)
+    throw InputError(file.name, "byte " + std::to_string(bin_at),
+                     "BIN chunk of " + std::to_string(bin_length) + " bytes runs past the end of the GLB (" +
+                         std::to_string(end - bin_at - 8) + " bytes follow its header)");
+}
+
 // Textures are never decoded: only their paths are kept.
 bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
   return true;
@@ -442,6 +465,7 @@ Scene read_gltf(const SourceFile& file, bool binary, bool apply_transforms) {
   // tinygltf takes the size as unsigned int.
   if (file.bytes.size() > 0xffffffffull) throw InputError(file.name, "", "file larger than 4 GiB");
   check_json_nesting(file, binary);
+  if (binary) check_glb_bin_chunk(file);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
   loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_external_file, &tinygltf::WriteWholeFile,
