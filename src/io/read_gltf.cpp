@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <string_view>
 
 #include "boundlod/error.h"
@@ -407,29 +408,28 @@ void check_json_depth(const SourceFile& file, std::string_view json, size_t offs
   }
 }
 
-// The JSON of a .gltf is the file; in a .glb it is the first chunk (magic, version, length, then
-// chunk length and type, glTF §4.4). A malformed container is left to tinygltf to refuse.
-void check_json_nesting(const SourceFile& file, bool binary) {
-  const std::string_view bytes = file.bytes;
-  if (!binary) return check_json_depth(file, bytes, 0);
-  if (bytes.size() < 20) return;
-  uint32_t length = 0;
-  std::memcpy(&length, bytes.data() + 12, 4);
-  check_json_depth(file, bytes.substr(20, length), 20);
+// The .glb header (glTF §4.4): magic, version, total length, then the JSON chunk's length and
+// type. Shorter than 20 bytes: none (tinygltf refuses the file).
+struct GlbHeader {
+  uint32_t length = 0, json_length = 0;
+};
+
+std::optional<GlbHeader> read_glb_header(std::string_view bytes) {
+  if (bytes.size() < 20) return std::nullopt;
+  GlbHeader h;
+  std::memcpy(&h.length, bytes.data() + 8, 4);
+  std::memcpy(&h.json_length, bytes.data() + 12, 4);
+  return h;
 }
 
 // The BIN chunk of a .glb must lie within the file. tinygltf 2.7's own check forgets the chunk's
 // 8-byte header, so a length up to 8 bytes too long passed and the buffer was copied from past the
 // end of the input (fuzz_glb: ASan heap-buffer-overflow in LoadBinaryFromMemory). The rest of
 // the container (magic, version, JSON chunk) tinygltf checks correctly.
-void check_glb_bin_chunk(const SourceFile& file) {
+void check_glb_bin_chunk(const SourceFile& file, const GlbHeader& glb) {
   const std::string_view bytes = file.bytes;
-  if (bytes.size() < 20) return;
-  uint32_t length = 0, json_length = 0;
-  std::memcpy(&length, bytes.data() + 8, 4);
-  std::memcpy(&json_length, bytes.data() + 12, 4);
-  const uint64_t end = std::min<uint64_t>(length, bytes.size());  // tinygltf refuses length > size
-  const uint64_t bin_at = 20ull + json_length;
+  const uint64_t end = std::min<uint64_t>(glb.length, bytes.size());  // tinygltf refuses length > size
+  const uint64_t bin_at = 20ull + glb.json_length;
   if (bin_at + 8 > end) return;  // no room for a BIN chunk header: tinygltf decides
   uint32_t bin_length = 0;
   std::memcpy(&bin_length, bytes.data() + bin_at, 4);
@@ -464,8 +464,14 @@ bool read_external_file(std::vector<unsigned char>* out, std::string* err, const
 Scene read_gltf(const SourceFile& file, bool binary, bool apply_transforms) {
   // tinygltf takes the size as unsigned int.
   if (file.bytes.size() > 0xffffffffull) throw InputError(file.name, "", "file larger than 4 GiB");
-  check_json_nesting(file, binary);
-  if (binary) check_glb_bin_chunk(file);
+  // The JSON of a .gltf is the file; in a .glb it is the first chunk. A malformed container is
+  // left to tinygltf to refuse, except for the BIN chunk's length.
+  if (!binary) {
+    check_json_depth(file, file.bytes, 0);
+  } else if (const std::optional<GlbHeader> glb = read_glb_header(file.bytes)) {
+    check_json_depth(file, std::string_view(file.bytes).substr(20, glb->json_length), 20);
+    check_glb_bin_chunk(file, *glb);
+  }
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
   loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_external_file, &tinygltf::WriteWholeFile,

@@ -20,10 +20,11 @@ struct NewTri {
   int w0, w1;
 };
 
-NewTri new_tri(const OverlayInput& in, int j) {
-  const int m = in.nb->ring_size();
-  return {2 + j, j + 1 == m ? 2 : 3 + j};  // (no division: this runs per cell point)
-}
+// The ring neighbours of position j in a ring of m, without a division (this runs per cell point).
+int next_in_ring(int j, int m) { return j + 1 == m ? 0 : j + 1; }
+int prev_in_ring(int j, int m) { return j == 0 ? m - 1 : j - 1; }
+
+NewTri new_tri(const OverlayInput& in, int j) { return {2 + j, 2 + next_in_ring(j, in.nb->ring_size())}; }
 
 uint64_t bit(int i) { return uint64_t{1} << i; }
 
@@ -33,7 +34,7 @@ uint64_t new_tris_at_ring(const EdgeNeighborhood& nb, int j) {
   const int m = nb.ring_size(), n = nb.new_count();
   uint64_t mask = 0;
   if (j < n) mask |= bit(j);
-  if (nb.closed) mask |= bit(j == 0 ? m - 1 : j - 1);
+  if (nb.closed) mask |= bit(prev_in_ring(j, m));
   else if (j >= 1) mask |= bit(j - 1);
   return mask;
 }
@@ -211,11 +212,11 @@ uint64_t walk_wedges(int j0, int j1, bool end_wedge, bool ccw, int m) {
   int w = j0;
   for (int steps = 0; steps < m; ++steps) {
     if (end_wedge && w == j1) break;
-    const int next = w + 1 == m ? 0 : w + 1;
+    const int next = next_in_ring(w, m);
     const int spoke = ccw ? next : w;  // the spoke through which the walk leaves wedge w
     if (!end_wedge && spoke == j1) break;     // reached the end vertex's own spoke
     mask |= bit(spoke);
-    w = ccw ? next : (w == 0 ? m - 1 : w - 1);
+    w = ccw ? next : prev_in_ring(w, m);
   }
   return mask;
 }
@@ -246,7 +247,7 @@ uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t
     uint64_t mask = 0;
     for (; ws; ws &= ws - 1) {
       const int w = __builtin_ctzll(ws);
-      mask |= bit(w) | bit(w + 1 == m ? 0 : w + 1);
+      mask |= bit(w) | bit(next_in_ring(w, m));
     }
     return mask;
   };

@@ -1,7 +1,6 @@
 // Minimal reproductions of what the fuzzers found (fuzz/, docs/hardening.md "Findings").
 #include <gtest/gtest.h>
 
-#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +12,7 @@
 #include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
 #include "io/blpm.h"
+#include "io/io_test_util.h"
 #include "support/blpm_bytes.h"
 #include "support/models.h"
 
@@ -167,25 +167,11 @@ TEST(FuzzRegression, GltfBufferUriNamingADirectoryIsRefused) {
 // up to 8 bytes too long passed and the buffer was copied from past the end of the input. The
 // container is now checked before tinygltf sees it.
 TEST(FuzzRegression, GlbBinChunkRunningPastTheEndIsRefused) {
-  std::string json = R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":8}]})";
-  while (json.size() % 4 != 0) json += ' ';
-  auto le32 = [](uint32_t v) { return std::string{char(v), char(v >> 8), char(v >> 16), char(v >> 24)}; };
-  const std::string bin_payload(4, '\0');  // the chunk below claims 8 bytes: 4 are missing
-  const uint32_t total = static_cast<uint32_t>(12 + 8 + json.size() + 8 + bin_payload.size());
-  const std::string glb = "glTF" + le32(2) + le32(total) + le32(static_cast<uint32_t>(json.size())) + "JSON" + json +
-                          le32(8) + std::string("BIN\0", 4) + bin_payload;
-  ASSERT_EQ(glb.size(), total);
-  const auto path = test::temp_dir() / "short_bin.glb";
-  std::ofstream(path, std::ios::binary) << glb;
-  try {
-    read_scene(path);
-    ADD_FAILURE() << "no InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("byte " + std::to_string(20 + json.size())), std::string::npos) << what;
-    EXPECT_NE(what.find("BIN chunk of 8 bytes runs past the end of the GLB (4 bytes follow its header)"), std::string::npos)
-        << what;
-  }
+  const std::string json = R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":8}]})";  // 56 bytes
+  // The BIN chunk claims 8 bytes; 4 follow its header.
+  const auto path = test::write_file(test::temp_dir(), "short_bin.glb", test::glb_container(json, std::string(4, '\0'), 8));
+  const std::string msg = test::read_error(path);
+  EXPECT_CONTAINS(msg, "byte 76: BIN chunk of 8 bytes runs past the end of the GLB (4 bytes follow its header)");
 }
 
 // fuzz_blpm, UBSan "applying non-zero offset 18446744073709551560 to null pointer" in

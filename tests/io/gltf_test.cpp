@@ -80,18 +80,9 @@ TEST(GltfRead, TriangleStripAlternates) {
 }
 
 TEST(GltfRead, GlbWithBinaryChunk) {
-  std::string json = square_json(R"({"byteLength":60})");
-  while (json.size() % 4) json += ' ';
   std::string bin = square_buffer();
   bin.resize(60);
-  std::string glb = "glTF";
-  put<uint32_t>(glb, 2);
-  put<uint32_t>(glb, static_cast<uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-  put<uint32_t>(glb, static_cast<uint32_t>(json.size()));
-  glb += "JSON" + json;
-  put<uint32_t>(glb, static_cast<uint32_t>(bin.size()));
-  glb += std::string("BIN\0", 4) + bin;
-  Scene s = read_scene(write_file(temp_dir(), "sq.glb", glb));
+  Scene s = read_scene(write_file(temp_dir(), "sq.glb", glb_container(square_json(R"({"byteLength":60})"), bin)));
   ASSERT_EQ(s.parts.size(), 1u);
   EXPECT_EQ(s.parts[0].mesh.positions[1], (Vec3{12, 0, 0}));
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -30,6 +31,20 @@ void put(std::string& out, T value, bool big_endian = false) {
   if (big_endian != (std::endian::native == std::endian::big))
     for (size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
   out.append(b, sizeof(T));
+}
+
+// A .glb container (glTF §4.4): the header, the JSON chunk (padded with spaces to 4 bytes) and,
+// when `bin` is not empty, a BIN chunk whose length field says `bin_length` (default: its size).
+inline std::string glb_container(std::string json, const std::string& bin, uint32_t bin_length = UINT32_MAX) {
+  while (json.size() % 4) json += ' ';
+  std::string glb = "glTF";
+  put<uint32_t>(glb, 2);
+  put<uint32_t>(glb, static_cast<uint32_t>(12 + 8 + json.size() + (bin.empty() ? 0 : 8 + bin.size())));
+  put<uint32_t>(glb, static_cast<uint32_t>(json.size()));
+  glb += "JSON" + json;
+  if (bin.empty()) return glb;
+  put<uint32_t>(glb, bin_length == UINT32_MAX ? static_cast<uint32_t>(bin.size()) : bin_length);
+  return glb + std::string("BIN\0", 4) + bin;
 }
 
 // The message of the InputError that reading `path` throws; fails the test when none is thrown.
