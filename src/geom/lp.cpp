@@ -474,71 +474,63 @@ MinimaxResult minimize_max_abs_affine_envelope(const double* m, const double* b,
     result.status = LpStatus::TooManyConstraints;
     return result;
   }
+  result.status = LpStatus::Optimal;
+  // f is the upper envelope of the 2n lines ±(m_k t + b_k). Its lowest point is where a piece of
+  // negative slope meets one of non-negative slope (a slope-0 piece is a flat minimum: its left
+  // end is the smallest minimiser). Cutting planes find that pair: `left` and `right` are pieces
+  // of the envelope with slopes < 0 and >= 0; at their crossing t_c, f(t_c) >= both, and if f is
+  // higher there, the line attaining f(t_c) is a piece of the envelope that replaces the one with
+  // the same sign of slope. Each step is O(n) and a handful of steps suffice (no sort: this runs
+  // once per evaluated collapse, §7.1).
   struct Line {
     double slope, intercept;
   };
-  // Reused per thread: the overlay of a large neighbourhood can have hundreds of cell vertices,
-  // more than the LP's fixed arrays hold, and this runs once per evaluation.
-  thread_local std::vector<Line> line_buffer, hull_buffer;
-  line_buffer.resize(2 * static_cast<size_t>(n));
-  hull_buffer.resize(2 * static_cast<size_t>(n));
-  Line* lines = line_buffer.data();
-  const int count = 2 * n;
-  result.status = LpStatus::Optimal;
-  bool any_slope = false;
-  for (int k = 0; k < n; ++k) any_slope = any_slope || m[k] != 0;
-  if (!any_slope) {
+  double steepest = 0;
+  for (int k = 0; k < n; ++k) steepest = std::max(steepest, std::fabs(m[k]));
+  if (!(steepest > 0)) {  // every m_k is 0 (or n = 0): f is constant
     result.t = 0;
     result.z = max_abs_affine(m, b, n, 0);
     return result;
   }
-  // Slopes ascending; for equal slopes only the highest line can be on the upper envelope. The
-  // lines −(m t + b) are the lines m t + b mirrored, so sorting the n lines and reading them
-  // backwards, negated, gives the other n in order: a merge of the two is the sorted 2n.
-  auto before = [](const Line& p, const Line& q) {
-    return p.slope < q.slope || (p.slope == q.slope && p.intercept > q.intercept);
-  };
-  Line* pos = hull_buffer.data();  // scratch until the hull is built
-  for (int k = 0; k < n; ++k) pos[k] = {m[k], b[k]};
-  std::sort(pos, pos + n, before);
-  for (int i = 0, j = n - 1, out = 0; out < count; ++out) {
-    const Line neg = j >= 0 ? Line{-pos[j].slope, -pos[j].intercept} : Line{};
-    if (j < 0 || (i < n && !before(neg, pos[i]))) lines[out] = pos[i++];
-    else lines[out] = neg, --j;
-  }
-  // Upper envelope (convex-hull trick): l2 between l1 and l3 (slopes s1 < s2 < s3) is hidden
-  // when l1 and l3 meet at or left of where l1 and l2 meet:
-  //   (c1 - c3) / (s3 - s1) <= (c1 - c2) / (s2 - s1)  <=>  (c1 - c3)(s2 - s1) <= (c1 - c2)(s3 - s1).
-  Line* hull = hull_buffer.data();
-  int h = 0;
-  for (int i = 0; i < count; ++i) {
-    if (h > 0 && hull[h - 1].slope == lines[i].slope) continue;  // lower line of equal slope
-    while (h >= 2) {
-      const Line &l1 = hull[h - 2], &l2 = hull[h - 1], &l3 = lines[i];
-      const long double lhs = ((long double)l1.intercept - l3.intercept) * ((long double)l2.slope - l1.slope);
-      const long double rhs = ((long double)l1.intercept - l2.intercept) * ((long double)l3.slope - l1.slope);
-      if (lhs <= rhs)
-        --h;
-      else
-        break;
-    }
-    hull[h++] = lines[i];
-  }
-  // The envelope's slopes increase left to right; its lowest point is where they turn from
-  // negative to non-negative. A slope-0 piece is a flat minimum: its left end is the smallest t.
-  int j = 0;
-  while (j < h && hull[j].slope < 0) ++j;
-  assert(j >= 1 && j < h);  // the lines come in +- pairs, so both signs occur
-  const Line &left = hull[j - 1], &right = hull[j];
-  double t = (double)(((long double)left.intercept - right.intercept) / ((long double)right.slope - left.slope));
-  // Flat minimum reaching below the smallest root: the convention (lp.h) is the smallest root.
+  // Start from the two outermost pieces: the steepest lines, the highest of equal slopes.
+  Line left{-steepest, -HUGE_VAL}, right{steepest, -HUGE_VAL};
   double smallest_root = HUGE_VAL;
-  for (int k = 0; k < n; ++k)
-    if (m[k] != 0) {
-      const double root = -b[k] / m[k];
-      if (root < smallest_root) smallest_root = root;  // fmin without the libm call (NaN skipped)
+  for (int k = 0; k < n; ++k) {
+    if (m[k] == 0) continue;
+    const double root = -b[k] / m[k];
+    if (root < smallest_root) smallest_root = root;  // fmin without the libm call (NaN skipped)
+    if (std::fabs(m[k]) != steepest) continue;
+    const double up = m[k] > 0 ? b[k] : -b[k];  // intercept of the line of slope +steepest
+    right.intercept = std::max(right.intercept, up);
+    left.intercept = std::max(left.intercept, -up);
+  }
+  auto crossing = [](const Line& l, const Line& r) {
+    return (double)(((long double)l.intercept - r.intercept) / ((long double)r.slope - l.slope));
+  };
+  double t = crossing(left, right), best_t = t, best_z = HUGE_VAL;
+  // Exact arithmetic needs at most one step per envelope piece; rounding near a vertex where
+  // several lines meet could alternate between them, so the steps are capped and the best t
+  // seen is kept.
+  for (int step = 0; step < 2 * n + 8; ++step) {
+    int active = 0;
+    double z = -1;
+    for (int k = 0; k < n; ++k) {
+      const double v = std::fabs(m[k] * t + b[k]);
+      if (v > z) z = v, active = k;
     }
-  t = std::fmax(t, smallest_root);
+    const double model = std::max(left.slope * t + left.intercept, right.slope * t + right.intercept);
+    if (!(z > model)) {  // f(t) equals the two pieces' value: t is the lowest point
+      best_t = t;
+      break;
+    }
+    if (z < best_z) best_z = z, best_t = t;
+    const double sign = m[active] * t + b[active] >= 0 ? 1.0 : -1.0;
+    const Line cut{sign * m[active], sign * b[active]};
+    (cut.slope < 0 ? left : right) = cut;
+    t = crossing(left, right);
+  }
+  // Flat minimum reaching below the smallest root: the convention (lp.h) is the smallest root.
+  t = std::fmax(best_t, smallest_root);
   result.t = t;
   result.z = max_abs_affine(m, b, n, t);
   return result;

@@ -97,9 +97,9 @@ struct MinimaxResult {
 };
 // As a 2-variable LP in (t, z): min z s.t. +-(m_k t + b_k) <= z, t within the range of the roots.
 MinimaxResult minimize_max_abs_affine(const double* m, const double* b, int n, uint64_t seed = 0);
-// Exact combinatorial alternative, O(n log n): the lowest point of the upper envelope of the 2n
-// lines +-(m_k t + b_k), built by sorting slopes (convex-hull trick). No tolerances (the hull
-// comparisons use long double products). Allocation-free like the LP.
+// Combinatorial alternative: the lowest point of the upper envelope of the 2n lines
+// +-(m_k t + b_k), found by cutting planes (two envelope pieces, one of each slope sign, refined
+// at their crossing; O(n) per step, a few steps). No tolerances; allocation-free like the LP.
 // Both versions require 2 n <= kLpMaxConstraints (else TooManyConstraints). If the roots -b_k/m_k
 // overflow (slopes ~1e-300) the LP version reports Infeasible: no usable candidate.
 MinimaxResult minimize_max_abs_affine_envelope(const double* m, const double* b, int n);

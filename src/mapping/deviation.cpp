@@ -79,17 +79,31 @@ double BoxConstraints::bound_at(Vec3 d, double t, double slack) const {
 
 double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, const std::vector<Box>& old_boxes,
                        int new_count, double slack, std::vector<Box>& new_boxes) {
-  // BoxConstraints::build + boxes_at in one pass, for a single height.
+  // BoxConstraints::build + boxes_at in one pass, for a single height. Written out per
+  // component: this runs once per evaluation, over every cell point (§7.1's hot path).
   new_boxes.assign(new_count, Box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
+  Box* out = new_boxes.data();
+  const Box* old = old_boxes.data();
   for (const CellPoint& p : points) {
-    // The union of the old boxes here, then moved by −D (rounding is monotone, so this equals
-    // the union of the moved boxes exactly).
     uint64_t om = p.old_mask;
     if (!om) return HUGE_VAL;  // a cell point always touches an old triangle: doubt, reject
-    Box u = old_boxes[__builtin_ctzll(om)];
-    for (om &= om - 1; om; om &= om - 1) grow_to_contain(u, old_boxes[__builtin_ctzll(om)], Vec3{0, 0, 0});
-    const Vec3 offset = -(p.base + (p.slope * t) * d);
-    for (uint64_t nm = p.new_mask; nm; nm &= nm - 1) grow_to_contain(new_boxes[__builtin_ctzll(nm)], u, offset);
+    // The union of the old boxes here, moved by −D (rounding is monotone, so moving the union
+    // equals the union of the moved boxes exactly).
+    const Box& first = old[__builtin_ctzll(om)];
+    double lx = first.lo.x, ly = first.lo.y, lz = first.lo.z, hx = first.hi.x, hy = first.hi.y, hz = first.hi.z;
+    for (om &= om - 1; om; om &= om - 1) {
+      const Box& o = old[__builtin_ctzll(om)];
+      lx = std::min(lx, o.lo.x), ly = std::min(ly, o.lo.y), lz = std::min(lz, o.lo.z);
+      hx = std::max(hx, o.hi.x), hy = std::max(hy, o.hi.y), hz = std::max(hz, o.hi.z);
+    }
+    const double st = p.slope * t;
+    const double ox = -(p.base.x + st * d.x), oy = -(p.base.y + st * d.y), oz = -(p.base.z + st * d.z);
+    lx += ox, ly += oy, lz += oz, hx += ox, hy += oy, hz += oz;
+    for (uint64_t nm = p.new_mask; nm; nm &= nm - 1) {
+      Box& b = out[__builtin_ctzll(nm)];
+      b.lo.x = std::min(b.lo.x, lx), b.lo.y = std::min(b.lo.y, ly), b.lo.z = std::min(b.lo.z, lz);
+      b.hi.x = std::max(b.hi.x, hx), b.hi.y = std::max(b.hi.y, hy), b.hi.z = std::max(b.hi.z, hz);
+    }
   }
   return grow_by_slack(new_boxes, slack);
 }

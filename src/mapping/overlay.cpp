@@ -92,15 +92,22 @@ bool may_contain(Vec2 a, Vec2 b, Vec2 c, Vec2 x) {
 // Returns the new triangles that may contain it (0: none, certainly outside all).
 uint64_t add_old_vertex(const OverlayInput& in, const NewFan& fan, int local, uint64_t fan_mask,
                         std::vector<CellPoint>& out) {
-  const int n = in.nb->new_count();
+  const int n = in.nb->new_count(), m = in.nb->ring_size();
   const Vec2 x = in.local_q[local];
+  // may_contain(p, ring[j], ring[j+1], x) for every j, with each spoke's sign computed once:
+  // orient2d(ring[j+1], p, x) is exactly −orient2d(p, ring[j+1], x) (the same two products,
+  // swapped), so the sign of spoke j + 1 decides both triangles on either side of it.
+  Sign spoke[64];  // the ring has at most 64 vertices (the masks are 64 bits)
+  for (int i = 0; i < m; ++i) spoke[i] = geom::orient2d(in.p, in.local_q[2 + i], x);
   uint64_t found = 0;
   for (int j = 0; j < n; ++j) {
     NewTri nt = new_tri(in, j);
     // A vertex moved onto g's border edge lies on it by construction (up to the rounding of
     // its arc-length position): it belongs to the triangle of that edge.
     const bool forced = local == in.moved && j == in.moved_new_tri;
-    if (!forced && !may_contain(in.p, in.local_q[nt.w0], in.local_q[nt.w1], x)) continue;
+    const bool inside = spoke[j] != Sign::Negative && spoke[nt.w1 - 2] != Sign::Positive &&
+                        geom::orient2d(in.local_q[nt.w0], in.local_q[nt.w1], x) != Sign::Negative;
+    if (!forced && !inside) continue;
     double slope;
     Vec3 n0 = new_surface(in, fan, j, x, slope);
     out.push_back({x, n0 - in.local_pos[local], slope, fan_mask, bit(j)});

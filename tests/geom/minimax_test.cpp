@@ -109,6 +109,49 @@ TEST(MinimizeMaxAbsAffine, SimpleCasesAreExact) {
   EXPECT_EQ(minimize_max_abs_affine(m1, b1, 1).z, 0);
 }
 
+// The minimum of f by brute force: f is convex and piecewise linear, so it is attained at a
+// crossing of two of the 2n lines ±(m_k t + b_k) (or anywhere, when f is constant).
+double brute_force_min(const double* m, const double* b, int n) {
+  double best = f(m, b, n, 0);
+  for (int i = 0; i < 2 * n; ++i)
+    for (int j = i + 1; j < 2 * n; ++j) {
+      const double si = i % 2 ? -m[i / 2] : m[i / 2], bi = i % 2 ? -b[i / 2] : b[i / 2];
+      const double sj = j % 2 ? -m[j / 2] : m[j / 2], bj = j % 2 ? -b[j / 2] : b[j / 2];
+      if (si == sj) continue;
+      best = std::min(best, f(m, b, n, (bj - bi) / (si - sj)));
+    }
+  return best;
+}
+
+// Many lines through (almost) one point: the cutting planes' crossings then differ only by
+// rounding, the case where they could alternate between near-tied lines. The answer must match
+// the brute-force minimum and never beat dense sampling.
+TEST(MinimizeMaxAbsAffine, EnvelopeHandlesLinesThroughOnePoint) {
+  Rng r(93);
+  double worst = 0;
+  for (int c = 0; c < 2000; ++c) {
+    const int n = r.integer(2, 40);
+    const double t0 = r.uniform(-3, 3), z0 = c % 2 ? 0 : r.uniform(0, 1);
+    const double noise = c % 3 == 0 ? 0 : std::ldexp(1.0, -r.integer(20, 52));
+    double m[40], b[40];
+    for (int k = 0; k < n; ++k) {
+      // |m t + b| = z0 at t0 (up to noise), on either side: a vertex of the envelope at (t0, z0).
+      m[k] = c % 4 == 1 ? r.uniform(0, 1) : r.uniform(-2, 2);
+      b[k] = (k % 2 ? z0 : -z0) - m[k] * t0 + noise * r.uniform(-1, 1);
+    }
+    const MinimaxResult env = minimize_max_abs_affine_envelope(m, b, n);
+    ASSERT_EQ(env.status, LpStatus::Optimal);
+    EXPECT_DOUBLE_EQ(env.z, f(m, b, n, env.t));
+    const double brute = brute_force_min(m, b, n);
+    const double d = std::fabs(brute - env.z) / (1 + env.z);
+    worst = std::max(worst, d);
+    EXPECT_LE(d, 1e-12) << c;
+    const double s = sampled_min(m, b, n, env.t - 5, env.t + 5);
+    EXPECT_LE(env.z, s + 1e-12 * (1 + s)) << c;
+  }
+  std::printf("[ geom     ] minimax through one point: 2000 cases, max |z_brute - z_envelope| / (1 + z) %.3g\n", worst);
+}
+
 TEST(MinimizeMaxAbsAffine, IsDeterministic) {
   Rng r(92);
   double m[50], b[50];
