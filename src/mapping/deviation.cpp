@@ -8,16 +8,15 @@ namespace boundlod {
 
 double minimise_incremental(const std::vector<CellPoint>& points, Vec3 d) {
   thread_local std::vector<double> m, b;  // reused: this runs once per evaluated position
-  m.clear();
-  b.clear();
+  if (m.size() < points.size()) m.resize(points.size()), b.resize(points.size());
+  int n = 0;
   for (const CellPoint& p : points) {
     // Ring vertices (no deviation) and the rounding copies of a crossing add nothing to the
     // height search; the boxes still see every point.
     if (!p.representative || (p.slope == 0 && p.base == Vec3{0, 0, 0})) continue;
-    m.push_back(p.slope);
-    b.push_back(dot(p.base, d));
+    m[n] = p.slope;
+    b[n++] = dot(p.base, d);
   }
-  const int n = static_cast<int>(m.size());
   // The exact upper-envelope walk of §5.2's Figure 7 (the LP in (t, z) gives the same t; tests
   // cross-check them), faster and without the LP's size limit.
   geom::MinimaxResult r = geom::minimize_max_abs_affine_envelope(m.data(), b.data(), n);
@@ -84,18 +83,23 @@ double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, c
   new_boxes.assign(new_count, Box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
   Box* out = new_boxes.data();
   const Box* old = old_boxes.data();
+  uint64_t union_mask = 0;  // the old triangles of the union below (both ends of a crossing share it)
+  Box u;
   for (const CellPoint& p : points) {
-    uint64_t om = p.old_mask;
-    if (!om) return HUGE_VAL;  // a cell point always touches an old triangle: doubt, reject
+    if (!p.old_mask) return HUGE_VAL;  // a cell point always touches an old triangle: doubt, reject
     // The union of the old boxes here, moved by −D (rounding is monotone, so moving the union
     // equals the union of the moved boxes exactly).
-    const Box& first = old[__builtin_ctzll(om)];
-    double lx = first.lo.x, ly = first.lo.y, lz = first.lo.z, hx = first.hi.x, hy = first.hi.y, hz = first.hi.z;
-    for (om &= om - 1; om; om &= om - 1) {
-      const Box& o = old[__builtin_ctzll(om)];
-      lx = std::min(lx, o.lo.x), ly = std::min(ly, o.lo.y), lz = std::min(lz, o.lo.z);
-      hx = std::max(hx, o.hi.x), hy = std::max(hy, o.hi.y), hz = std::max(hz, o.hi.z);
+    if (p.old_mask != union_mask) {
+      union_mask = p.old_mask;
+      uint64_t om = union_mask;
+      u = old[__builtin_ctzll(om)];
+      for (om &= om - 1; om; om &= om - 1) {
+        const Box& o = old[__builtin_ctzll(om)];
+        u.lo.x = std::min(u.lo.x, o.lo.x), u.lo.y = std::min(u.lo.y, o.lo.y), u.lo.z = std::min(u.lo.z, o.lo.z);
+        u.hi.x = std::max(u.hi.x, o.hi.x), u.hi.y = std::max(u.hi.y, o.hi.y), u.hi.z = std::max(u.hi.z, o.hi.z);
+      }
     }
+    double lx = u.lo.x, ly = u.lo.y, lz = u.lo.z, hx = u.hi.x, hy = u.hi.y, hz = u.hi.z;
     const double st = p.slope * t;
     const double ox = -(p.base.x + st * d.x), oy = -(p.base.y + st * d.y), oz = -(p.base.z + st * d.z);
     lx += ox, ly += oy, lz += oz, hx += ox, hy += oy, hz += oz;

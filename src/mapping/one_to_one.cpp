@@ -17,9 +17,11 @@ bool all_positive(const std::vector<std::array<int, 3>>& tris, const Vec2* q) {
 
 double smallest_angle_sine(Vec2 a, Vec2 b, Vec2 c) {
   double area2 = std::fabs(cross(b - a, c - a));
-  double la = length(b - c), lb = length(c - a), lc = length(a - b);
-  // sin(angle at A) = 2·area / (|AB|·|AC|); the smallest angle is opposite the shortest edge.
-  double denom = std::max({lb * lc, la * lc, la * lb});
+  double la = dot(b - c, b - c), lb = dot(c - a, c - a), lc = dot(a - b, a - b);  // squared lengths
+  // sin(angle at A) = 2·area / (|AB|·|AC|); the smallest angle is opposite the shortest edge, so
+  // its sides are the two longest: one square root of their squared product (this runs for every
+  // new triangle of every tried position).
+  double denom = std::sqrt(std::max({lb * lc, la * lc, la * lb}));
   return denom > 0 ? area2 / denom : 0;
 }
 
