@@ -134,11 +134,13 @@ Reject project_old(Local& L, int origin_local) {
   L.frame.origin = L.pos[origin_local];
   const int nv = 2 + L.nb.ring_size();
   L.q.resize(nv);
-  L.extent = 0;
+  double extent2 = 0;  // sqrt is monotone and correctly rounded: one root of the largest square
   for (int i = 0; i < nv; ++i) {
     L.q[i] = project(L.frame, L.pos[i]);
-    L.extent = std::max(L.extent, length(L.pos[i] - L.frame.origin));
+    const Vec3 r = L.pos[i] - L.frame.origin;
+    extent2 = std::max(extent2, dot(r, r));
   }
+  L.extent = std::sqrt(extent2);
   L.slack = kRelativeSlack * L.extent + kAbsoluteSlack * L.maxabs;
   // Lemma A.3 decided exactly on the projected points: every old triangle positively oriented.
   if (!all_positive(L.nb.old_tris, L.q.data())) return Reject::FoldedProjection;

@@ -5,12 +5,31 @@
 namespace boundlod {
 namespace {
 
-// The triangles around v (fan order, starting at its border edge if any).
-void fan_triangles(const Connectivity& c, uint32_t v, std::vector<uint32_t>& tris) {
-  thread_local std::vector<uint32_t> ring;
-  outgoing_halfedges(c, v, ring);
-  tris.clear();
-  for (uint32_t h : ring) tris.push_back(tri_of(h));
+// Appends the triangles around v (fan order, starting at its border edge if any), except the
+// ones given (the triangles of edge a–b, which are in both fans).
+void append_fan(const Connectivity& c, uint32_t v, uint32_t skip0, uint32_t skip1, std::vector<uint32_t>& tris) {
+  const uint32_t start = c.vertex_he[v];
+  if (start == kNone) return;
+  uint32_t h = start;
+  do {
+    const uint32_t t = tri_of(h);
+    if (t != skip0 && t != skip1) tris.push_back(t);
+    h = c.ccw_next(h);
+  } while (h != kNone && h != start);
+}
+
+// True if some value occurs twice in v (quadratic for the usual small rings, else sorted).
+bool has_duplicate(const std::vector<uint32_t>& v) {
+  if (v.size() <= 32) {
+    for (size_t i = 1; i < v.size(); ++i)
+      for (size_t j = 0; j < i; ++j)
+        if (v[i] == v[j]) return true;
+    return false;
+  }
+  thread_local std::vector<uint32_t> sorted;
+  sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
 }
 
 }  // namespace
@@ -46,7 +65,7 @@ bool chain_link(std::vector<LinkEdge>& link, bool may_be_open, EdgeNeighborhood&
     out.new_tri_ids.push_back(link[i].tri);
     if (steps + 1 == link.size()) break;
     const uint32_t cur = link[i].to;
-    size_t next = (i + 1) % link.size();
+    size_t next = i + 1 == link.size() ? 0 : i + 1;
     if (link[next].from != cur) {
       auto it = std::find_if(link.begin(), link.end(), [cur](const LinkEdge& e) { return e.from == cur; });
       if (it == link.end()) return false;
@@ -71,14 +90,12 @@ bool gather_neighborhood(const Connectivity& c, uint32_t h, EdgeNeighborhood& ou
   out.fan_b.clear();
   out.a = c.origin(h);
   out.b = c.target(h);
-  thread_local std::vector<uint32_t> tris_a, tris_b, all;
-  fan_triangles(c, out.a, tris_a);
-  fan_triangles(c, out.b, tris_b);
-  // The triangles of edge a–b are in both fans.
+  thread_local std::vector<uint32_t> all;
+  all.clear();
+  // The triangles of edge a–b are in both fans: a's fan has them, b's skips them.
   const uint32_t t0 = tri_of(h), t1 = c.twin[h] == kNone ? kNone : tri_of(c.twin[h]);
-  all = tris_a;
-  for (uint32_t t : tris_b)
-    if (t != t0 && t != t1) all.push_back(t);
+  append_fan(c, out.a, kNone, kNone, all);
+  append_fan(c, out.b, t0, t1, all);
 
   thread_local std::vector<LinkEdge> link;
   thread_local std::vector<int> link_of;  // per entry of `all`: its link edge, or −1 (it dies)
@@ -99,10 +116,7 @@ bool gather_neighborhood(const Connectivity& c, uint32_t h, EdgeNeighborhood& ou
   if (link.empty()) return false;
   if (!chain_link(link, c.is_border_vertex(out.a) || c.is_border_vertex(out.b), out)) return false;
   // Each ring vertex once: otherwise the neighbourhood is not a disc.
-  thread_local std::vector<uint32_t> sorted;
-  sorted = out.ring;
-  std::sort(sorted.begin(), sorted.end());
-  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return false;
+  if (has_duplicate(out.ring)) return false;
   for (uint32_t v : out.ring)
     if (v == out.a || v == out.b) return false;
 
