@@ -229,6 +229,38 @@ TEST(Evaluate, OverlayAndBoxesHoldOnCoarseMeshes) {
   EXPECT_GT(s.collapsible + t.collapsible, 50);
 }
 
+// High-valence poles: a pole edge's ring has more than 32 vertices at 40 segments (the sorted
+// duplicate check of the neighbourhood), and more than 64 triangles at 70 (not collapsed).
+TEST(Evaluate, HighValencePolesHoldAndOversizedNeighbourhoodsAreRefused) {
+  const Mesh wide = jitter(make_sphere(6, 40), 0.002, 21);
+  Stats s = check_mesh(wide, true, 22);
+  report("sphere with 40-valent poles", s);
+  EXPECT_GT(s.collapsible, s.evaluated / 2);
+  Connectivity c = build_connectivity(wide.triangles, wide.positions.size());
+  std::vector<Box> boxes(wide.triangles.size());
+  MeshView view{&c, &wide.positions, &boxes};
+  int pole_edges = 0, pole_collapsible = 0;
+  for (uint32_t h = 0; h < c.twin.size(); ++h) {
+    if (valence(c, c.origin(h)) != 40) continue;
+    ++pole_edges;
+    pole_collapsible += evaluate_collapse(view, h, {}).ok();
+  }
+  EXPECT_EQ(pole_edges, 80);  // the 40 half-edges out of each pole
+  EXPECT_GT(pole_collapsible, 0);
+
+  const Mesh wider = make_sphere(6, 70);
+  Connectivity c2 = build_connectivity(wider.triangles, wider.positions.size());
+  std::vector<Box> boxes2(wider.triangles.size());
+  MeshView view2{&c2, &wider.positions, &boxes2};
+  int refused = 0;
+  for (uint32_t h = 0; h < c2.twin.size(); ++h) {
+    if (valence(c2, c2.origin(h)) != 70) continue;
+    EXPECT_EQ(evaluate_collapse(view2, h, {}).reason, Reject::TooLarge);
+    ++refused;
+  }
+  EXPECT_EQ(refused, 140);
+}
+
 TEST(Evaluate, PaperHeightRuleAlsoHolds) {
   Mesh m = make_terrain(12, 0.3, 9);
   Connectivity c = build_connectivity(m.triangles, m.positions.size());
