@@ -51,12 +51,11 @@ void barycentric(Vec2 a, Vec2 b, Vec2 c, Vec2 x, double w[3]) {
 // doubled area (new_surface runs a few dozen times per overlay).
 struct NewFan {
   Vec3 g0;
-  std::vector<double> inv_area;
+  double inv_area[64];  // at most 64 new triangles (the masks are 64 bits)
 };
 
 void prepare_fan(const OverlayInput& in, NewFan& fan) {
   fan.g0 = lift(*in.frame, in.p, 0);
-  fan.inv_area.resize(in.nb->new_count());
   for (int j = 0; j < in.nb->new_count(); ++j) {
     NewTri nt = new_tri(in, j);
     fan.inv_area[j] = 1.0 / cross(in.local_q[nt.w0] - in.p, in.local_q[nt.w1] - in.p);
@@ -137,8 +136,8 @@ bool add_generated_vertex(const OverlayInput& in, std::vector<CellPoint>& out) {
 // Ring vertex i: both surfaces pass through it (D = 0), but boxes still propagate there.
 void add_ring_vertices(const OverlayInput& in, std::vector<CellPoint>& out) {
   const int m = in.nb->ring_size();
-  thread_local std::vector<uint64_t> old_masks;  // per ring vertex: the old triangles at it
-  old_masks.assign(m, 0);
+  uint64_t old_masks[64];  // per ring vertex: the old triangles at it
+  std::fill_n(old_masks, m, 0);
   for (int k = 0; k < static_cast<int>(in.nb->old_tris.size()); ++k)
     for (int v : in.nb->old_tris[k])
       if (v >= 2) old_masks[v - 2] |= bit(k);
@@ -189,12 +188,13 @@ struct OldEdge {
   uint64_t tris;
 };
 
-void collect_old_edges(const EdgeNeighborhood& nb, std::vector<OldEdge>& edges) {
-  edges.clear();
+// Fills edges[] (room for 3 per old triangle) and returns their number.
+int collect_old_edges(const EdgeNeighborhood& nb, OldEdge* edges) {
+  int count = 0;
   // index[x0][x1]: the edge (x0, x1) in `edges`, x0 ∈ {a, b}; −1 when not seen yet.
-  thread_local std::vector<int> index;
-  const int nv = 2 + nb.ring_size();
-  index.assign(2 * nv, -1);
+  const int nv = 2 + nb.ring_size();  // at most 2 + 64
+  int index[2 * 66];
+  std::fill_n(index, 2 * nv, -1);
   for (int k = 0; k < static_cast<int>(nb.old_tris.size()); ++k) {
     const auto& t = nb.old_tris[k];
     for (int e = 0; e < 3; ++e) {
@@ -202,13 +202,14 @@ void collect_old_edges(const EdgeNeighborhood& nb, std::vector<OldEdge>& edges) 
       if (x0 > 1) continue;  // a ring edge: on the polygon boundary
       int& slot = index[x0 * nv + x1];
       if (slot < 0) {
-        slot = static_cast<int>(edges.size());
-        edges.push_back({x0, x1, bit(k)});
+        slot = count;
+        edges[count++] = {x0, x1, bit(k)};
       } else {
         edges[slot].tris |= bit(k);
       }
     }
   }
+  return count;
 }
 
 // The spokes crossed when walking the wedges around g from wedge j0 in direction ccw / cw, up to
@@ -276,9 +277,10 @@ uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t
 }
 
 void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wedges[2], std::vector<CellPoint>& out) {
-  thread_local std::vector<OldEdge> edges;
-  collect_old_edges(*in.nb, edges);
-  for (const OldEdge& e : edges) {
+  OldEdge edges[3 * kMaxNeighborhoodTriangles];
+  const int edge_count = collect_old_edges(*in.nb, edges);
+  for (int i = 0; i < edge_count; ++i) {
+    const OldEdge& e = edges[i];
     if (e.x0 == in.fixed || e.x1 == in.fixed) continue;  // it meets g at the pinned vertex
     const Vec2 q0 = in.local_q[e.x0], q1 = in.local_q[e.x1];
     uint64_t walked;
@@ -320,13 +322,16 @@ void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wed
 
 bool build_overlay(const OverlayInput& in, std::vector<CellPoint>& out) {
   out.clear();
+  // The masks are 64 bits and the scratch arrays are sized to match (evaluate.cpp refuses
+  // larger neighbourhoods before this point; this only keeps a direct caller safe).
+  if (static_cast<int>(in.nb->old_tris.size()) > kMaxNeighborhoodTriangles) return false;
   uint64_t fan_a = 0, fan_b = 0;
   for (int k : in.nb->fan_a) fan_a |= bit(k);
   for (int k : in.nb->fan_b) fan_b |= bit(k);
   add_ring_vertices(in, out);
   // A pinned vertex is where g is: the generated vertex's point below stands for it.
   uint64_t wedges[2] = {0, 0};  // the new triangles a and b lie in
-  thread_local NewFan fan;
+  NewFan fan;
   prepare_fan(in, fan);
   if (in.fixed != 0 && !(wedges[0] = add_old_vertex(in, fan, 0, fan_a, out))) return false;
   if (in.fixed != 1 && !(wedges[1] = add_old_vertex(in, fan, 1, fan_b, out))) return false;

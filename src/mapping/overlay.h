@@ -54,7 +54,8 @@ struct OverlayInput {
 };
 
 // Appends every cell vertex of the overlay to `out`. Returns false if a point could not be
-// located in the other mesh (only possible through numerical doubt: the caller rejects).
+// located in the other mesh (only possible through numerical doubt: the caller rejects), or if
+// the neighbourhood has more than kMaxNeighborhoodTriangles old triangles.
 bool build_overlay(const OverlayInput& in, std::vector<CellPoint>& out);
 
 }  // namespace boundlod
