@@ -47,30 +47,39 @@ void barycentric(Vec2 a, Vec2 b, Vec2 c, Vec2 x, double w[3]) {
   w[2] = 1.0 - w[0] - w[1];
 }
 
-// The new fan, prepared once per overlay: g at height 0 and each new triangle's reciprocal
-// doubled area (new_surface runs a few dozen times per overlay).
+// The new fan, prepared once per overlay: g at height 0 and, per new triangle, its two ring
+// vertices (planar and 3D) and reciprocal doubled area, side by side (new_surface runs a few
+// dozen times per overlay).
+struct FanTriangle {
+  Vec2 qb, qc;    // planar images of ring[j], ring[j+1]
+  Vec3 pb, pc;    // their 3D positions
+  double inv_area;
+};
+
 struct NewFan {
   Vec3 g0;
-  double inv_area[64];  // at most 64 new triangles (the masks are 64 bits)
+  FanTriangle tri[64];  // at most 64 new triangles (the masks are 64 bits)
 };
 
 void prepare_fan(const OverlayInput& in, NewFan& fan) {
   fan.g0 = lift(*in.frame, in.p, 0);
   for (int j = 0; j < in.nb->new_count(); ++j) {
     NewTri nt = new_tri(in, j);
-    fan.inv_area[j] = 1.0 / cross(in.local_q[nt.w0] - in.p, in.local_q[nt.w1] - in.p);
+    FanTriangle& f = fan.tri[j];
+    f.qb = in.local_q[nt.w0], f.qc = in.local_q[nt.w1];
+    f.pb = in.local_pos[nt.w0], f.pc = in.local_pos[nt.w1];
+    f.inv_area = 1.0 / cross(f.qb - in.p, f.qc - in.p);
   }
 }
 
 // N(x) − (slope · t · d) for x in new triangle j: the new surface at t = 0, and g's weight (its
 // barycentric coordinate, extrapolated when x is outside by rounding).
 Vec3 new_surface(const OverlayInput& in, const NewFan& fan, int j, Vec2 x, double& slope) {
-  NewTri nt = new_tri(in, j);
-  const Vec2 b = in.local_q[nt.w0], c = in.local_q[nt.w1];
-  const double w0 = cross(b - x, c - x) * fan.inv_area[j], w1 = cross(c - x, in.p - x) * fan.inv_area[j];
+  const FanTriangle& f = fan.tri[j];
+  const double w0 = cross(f.qb - x, f.qc - x) * f.inv_area, w1 = cross(f.qc - x, in.p - x) * f.inv_area;
   const double w2 = 1.0 - w0 - w1;
   slope = w0;
-  return w0 * fan.g0 + w1 * in.local_pos[nt.w0] + w2 * in.local_pos[nt.w1];
+  return w0 * fan.g0 + w1 * f.pb + w2 * f.pc;
 }
 
 // Old surface at x in old triangle k.
@@ -89,14 +98,14 @@ bool may_contain(Vec2 a, Vec2 b, Vec2 c, Vec2 x) {
 
 // An old vertex (a or b) lies in some new triangle(s): the new surface there vs. the vertex itself.
 // Returns the new triangles that may contain it (0: none, certainly outside all).
-uint64_t add_old_vertex(const OverlayInput& in, const NewFan& fan, int local, uint64_t fan_mask,
+// `spoke[i]` receives orient2d(p, ring[i], x), which the crossings reuse.
+uint64_t add_old_vertex(const OverlayInput& in, const NewFan& fan, int local, uint64_t fan_mask, Sign* spoke,
                         std::vector<CellPoint>& out) {
   const int n = in.nb->new_count(), m = in.nb->ring_size();
   const Vec2 x = in.local_q[local];
   // may_contain(p, ring[j], ring[j+1], x) for every j, with each spoke's sign computed once:
   // orient2d(ring[j+1], p, x) is exactly −orient2d(p, ring[j+1], x) (the same two products,
   // swapped), so the sign of spoke j + 1 decides both triangles on either side of it.
-  Sign spoke[64];  // the ring has at most 64 vertices (the masks are 64 bits)
   for (int i = 0; i < m; ++i) spoke[i] = geom::orient2d(in.p, in.local_q[2 + i], x);
   uint64_t found = 0;
   for (int j = 0; j < n; ++j) {
@@ -173,9 +182,9 @@ void crossing_interval(Vec2 p0, Vec2 p1, Vec2 n0, Vec2 n1, double& lo, double& h
 }
 
 // True when segments p0p1 and n0n1 certainly do not cross: the ends of one lie strictly on the
-// same side of the other's line (exact signs from orient2d).
-bool certainly_apart(Vec2 p0, Vec2 p1, Vec2 n0, Vec2 n1) {
-  Sign a = geom::orient2d(n0, n1, p0), b = geom::orient2d(n0, n1, p1);
+// same side of the other's line (exact signs from orient2d). a and b are orient2d(n0, n1, p0)
+// and orient2d(n0, n1, p1), already known to the caller.
+bool certainly_apart(Vec2 p0, Vec2 p1, Vec2 n0, Vec2 n1, Sign a, Sign b) {
   if (a != Sign::Uncertain && a == b) return true;
   Sign c = geom::orient2d(p0, p1, n0), d = geom::orient2d(p0, p1, n1);
   return c != Sign::Uncertain && c == d;
@@ -276,7 +285,10 @@ uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t
   return mask | bounds;
 }
 
-void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wedges[2], std::vector<CellPoint>& out) {
+// end_spokes[v][j] = orient2d(p, ring[j], q_v) for v = a, b (from add_old_vertex; an edge at a
+// pinned vertex is skipped, so every end a or b seen here has them).
+void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wedges[2], const Sign end_spokes[2][64],
+                   std::vector<CellPoint>& out) {
   OldEdge edges[3 * kMaxNeighborhoodTriangles];
   const int edge_count = collect_old_edges(*in.nb, edges);
   for (int i = 0; i < edge_count; ++i) {
@@ -290,7 +302,11 @@ void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wed
       const int w = 2 + j;  // new edge g – ring[j]
       if (e.x0 == w || e.x1 == w) continue;  // they meet at the ring vertex, already a cell vertex
       // Cheap rejection first: both ends of one segment certainly on the same side of the other.
-      if (!(walked & bit(j)) && certainly_apart(q0, q1, in.p, in.local_q[w])) continue;
+      if (!(walked & bit(j))) {
+        const Sign s0 = end_spokes[e.x0][j];
+        const Sign s1 = e.x1 < 2 ? end_spokes[e.x1][j] : geom::orient2d(in.p, in.local_q[w], q1);
+        if (certainly_apart(q0, q1, in.p, in.local_q[w], s0, s1)) continue;
+      }
       double lo, hi, rlo, rhi;
       crossing_interval(q0, q1, in.p, in.local_q[w], lo, hi);
       if (lo > hi) continue;
@@ -333,10 +349,11 @@ bool build_overlay(const OverlayInput& in, std::vector<CellPoint>& out) {
   uint64_t wedges[2] = {0, 0};  // the new triangles a and b lie in
   NewFan fan;
   prepare_fan(in, fan);
-  if (in.fixed != 0 && !(wedges[0] = add_old_vertex(in, fan, 0, fan_a, out))) return false;
-  if (in.fixed != 1 && !(wedges[1] = add_old_vertex(in, fan, 1, fan_b, out))) return false;
+  Sign spokes[2][64];  // the ring has at most 64 vertices
+  if (in.fixed != 0 && !(wedges[0] = add_old_vertex(in, fan, 0, fan_a, spokes[0], out))) return false;
+  if (in.fixed != 1 && !(wedges[1] = add_old_vertex(in, fan, 1, fan_b, spokes[1], out))) return false;
   if (!add_generated_vertex(in, out)) return false;
-  add_crossings(in, fan, wedges, out);
+  add_crossings(in, fan, wedges, spokes, out);
   return true;
 }
 
