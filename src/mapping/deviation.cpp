@@ -17,8 +17,8 @@ double minimise_incremental(const std::vector<CellPoint>& points, Vec3 d) {
     m[n] = p.slope;
     b[n++] = dot(p.base, d);
   }
-  // The exact upper-envelope walk of §5.2's Figure 7 (the LP in (t, z) gives the same t; tests
-  // cross-check them), faster and without the LP's size limit.
+  // The lowest point of §5.2's upper envelope (Figure 7) by cutting planes (the LP in (t, z)
+  // gives the same t; tests cross-check them), faster and without the LP's size limit.
   geom::MinimaxResult r = geom::minimize_max_abs_affine_envelope(m.data(), b.data(), n);
   return r.status == geom::LpStatus::Optimal ? r.t : std::nan("");
 }
