@@ -59,10 +59,12 @@ struct FanTriangle {
 struct NewFan {
   Vec3 g0;
   FanTriangle tri[64];  // at most 64 new triangles (the masks are 64 bits)
+  uint64_t sides[64];   // per ring vertex j: new_tris_at_ring(j), the new triangles at spoke j
 };
 
 void prepare_fan(const OverlayInput& in, NewFan& fan) {
   fan.g0 = lift(*in.frame, in.p, 0);
+  for (int j = 0; j < in.nb->ring_size(); ++j) fan.sides[j] = new_tris_at_ring(*in.nb, j);
   for (int j = 0; j < in.nb->new_count(); ++j) {
     NewTri nt = new_tri(in, j);
     FanTriangle& f = fan.tri[j];
@@ -143,7 +145,7 @@ bool add_generated_vertex(const OverlayInput& in, std::vector<CellPoint>& out) {
 }
 
 // Ring vertex i: both surfaces pass through it (D = 0), but boxes still propagate there.
-void add_ring_vertices(const OverlayInput& in, std::vector<CellPoint>& out) {
+void add_ring_vertices(const OverlayInput& in, const NewFan& fan, std::vector<CellPoint>& out) {
   const int m = in.nb->ring_size();
   uint64_t old_masks[64];  // per ring vertex: the old triangles at it
   std::fill_n(old_masks, m, 0);
@@ -151,7 +153,7 @@ void add_ring_vertices(const OverlayInput& in, std::vector<CellPoint>& out) {
     for (int v : in.nb->old_tris[k])
       if (v >= 2) old_masks[v - 2] |= bit(k);
   for (int i = 0; i < m; ++i)
-    out.push_back({in.local_q[2 + i], {0, 0, 0}, 0.0, old_masks[i], new_tris_at_ring(*in.nb, i)});
+    out.push_back({in.local_q[2 + i], {0, 0, 0}, 0.0, old_masks[i], fan.sides[i]});
 }
 
 // Interval [lo, hi] ⊂ [0, 1] that certainly contains the parameter s of the crossing of segment
@@ -318,7 +320,7 @@ void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wed
       // them (its plane extended) gives D at both ends of the interval, and D at the true
       // crossing is a convex combination of those two values (D is affine along the old edge
       // within that triangle), which is what both triangles' boxes must hold.
-      const uint64_t sides = new_tris_at_ring(*in.nb, j);
+      const uint64_t sides = fan.sides[j];
       const int nj = __builtin_ctzll(sides);
       bool first = true;
       for (double s : {lo, hi}) {
@@ -344,11 +346,11 @@ bool build_overlay(const OverlayInput& in, std::vector<CellPoint>& out) {
   uint64_t fan_a = 0, fan_b = 0;
   for (int k : in.nb->fan_a) fan_a |= bit(k);
   for (int k : in.nb->fan_b) fan_b |= bit(k);
-  add_ring_vertices(in, out);
-  // A pinned vertex is where g is: the generated vertex's point below stands for it.
-  uint64_t wedges[2] = {0, 0};  // the new triangles a and b lie in
   NewFan fan;
   prepare_fan(in, fan);
+  add_ring_vertices(in, fan, out);
+  // A pinned vertex is where g is: the generated vertex's point below stands for it.
+  uint64_t wedges[2] = {0, 0};  // the new triangles a and b lie in
   Sign spokes[2][64];  // the ring has at most 64 vertices
   if (in.fixed != 0 && !(wedges[0] = add_old_vertex(in, fan, 0, fan_a, spokes[0], out))) return false;
   if (in.fixed != 1 && !(wedges[1] = add_old_vertex(in, fan, 1, fan_b, spokes[1], out))) return false;
