@@ -57,12 +57,14 @@ struct FanTriangle {
 };
 
 struct NewFan {
+  Vec2 p;   // g's planar position (a copy: the fan is local, so writes to the output can't alias it)
   Vec3 g0;
   FanTriangle tri[64];  // at most 64 new triangles (the masks are 64 bits)
   uint64_t sides[64];   // per ring vertex j: new_tris_at_ring(j), the new triangles at spoke j
 };
 
 void prepare_fan(const OverlayInput& in, NewFan& fan) {
+  fan.p = in.p;
   fan.g0 = lift(*in.frame, in.p, 0);
   for (int j = 0; j < in.nb->ring_size(); ++j) fan.sides[j] = new_tris_at_ring(*in.nb, j);
   for (int j = 0; j < in.nb->new_count(); ++j) {
@@ -76,9 +78,9 @@ void prepare_fan(const OverlayInput& in, NewFan& fan) {
 
 // N(x) − (slope · t · d) for x in new triangle j: the new surface at t = 0, and g's weight (its
 // barycentric coordinate, extrapolated when x is outside by rounding).
-Vec3 new_surface(const OverlayInput& in, const NewFan& fan, int j, Vec2 x, double& slope) {
+Vec3 new_surface(const NewFan& fan, int j, Vec2 x, double& slope) {
   const FanTriangle& f = fan.tri[j];
-  const double w0 = cross(f.qb - x, f.qc - x) * f.inv_area, w1 = cross(f.qc - x, in.p - x) * f.inv_area;
+  const double w0 = cross(f.qb - x, f.qc - x) * f.inv_area, w1 = cross(f.qc - x, fan.p - x) * f.inv_area;
   const double w2 = 1.0 - w0 - w1;
   slope = w0;
   return w0 * fan.g0 + w1 * f.pb + w2 * f.pc;
@@ -119,7 +121,7 @@ uint64_t add_old_vertex(const OverlayInput& in, const NewFan& fan, int local, ui
                         geom::orient2d(in.local_q[nt.w0], in.local_q[nt.w1], x) != Sign::Negative;
     if (!forced && !inside) continue;
     double slope;
-    Vec3 n0 = new_surface(in, fan, j, x, slope);
+    Vec3 n0 = new_surface(fan, j, x, slope);
     out.push_back({x, n0 - in.local_pos[local], slope, fan_mask, bit(j)});
     found |= bit(j);
   }
@@ -296,7 +298,8 @@ void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wed
   for (int i = 0; i < edge_count; ++i) {
     const OldEdge& e = edges[i];
     if (e.x0 == in.fixed || e.x1 == in.fixed) continue;  // it meets g at the pinned vertex
-    const Vec2 q0 = in.local_q[e.x0], q1 = in.local_q[e.x1];
+    const Vec2 q0 = in.local_q[e.x0], q1 = in.local_q[e.x1], dq = q1 - q0;
+    const Vec3 p0 = in.local_pos[e.x0], dp = in.local_pos[e.x1] - p0;  // the old edge in 3D
     uint64_t walked;
     bool certain;
     for (uint64_t spokes = spokes_to_test(in, e, wedges, walked, certain); spokes; spokes &= spokes - 1) {
@@ -322,16 +325,15 @@ void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wed
       // within that triangle), which is what both triangles' boxes must hold.
       const uint64_t sides = fan.sides[j];
       const int nj = __builtin_ctzll(sides);
-      bool first = true;
-      for (double s : {lo, hi}) {
-        Vec2 x = q0 + s * (q1 - q0);
-        Vec3 o = in.local_pos[e.x0] + s * (in.local_pos[e.x1] - in.local_pos[e.x0]);
+      auto emit = [&](double s, bool first) {
+        const Vec2 x = q0 + s * dq;
+        const Vec3 o = p0 + s * dp;
         double slope;
-        Vec3 n0 = new_surface(in, fan, nj, x, slope);
+        const Vec3 n0 = new_surface(fan, nj, x, slope);
         out.push_back({x, n0 - o, slope, e.tris, sides, false, first});
-        first = false;
-        if (lo == hi) break;
-      }
+      };
+      emit(lo, true);
+      if (lo != hi) emit(hi, false);
     }
   }
 }
