@@ -9,6 +9,8 @@
 
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/task_arena.h>
 
 #include "mapping/evaluate.h"
 #include "mesh/connectivity.h"
@@ -64,6 +66,9 @@ class Simplifier {
   uint32_t canonical(uint32_t h) const { return conn_.twin[h] != kNone && conn_.twin[h] < h ? conn_.twin[h] : h; }
   void evaluate_all();
   void evaluate_and_push(uint32_t h);
+  void push_evaluated(uint32_t h, double cost);
+  void reevaluate_ahead(const QueueEntry& first);
+  void evaluate_now(const std::vector<uint32_t>& edges);
   void collapse(const CollapseEvaluation& ev, SimplifyResult& result);
   void touch_around(uint32_t v);
   void mark_dirty(uint32_t h);
@@ -79,6 +84,10 @@ class Simplifier {
   std::vector<double> cost_;       // last evaluated bound per half-edge (infinity: not collapsible)
   std::priority_queue<QueueEntry> queue_;
   std::vector<uint32_t> affected_, ring_;
+  std::vector<QueueEntry> ahead_;   // reevaluate_ahead: dirty entries taken off the queue
+  std::vector<double> ahead_cost_;  // their costs, evaluated together
+  std::vector<uint32_t> immediate_;  // collapse: non-collapsible edges to look at again now
+  int concurrency_ = 1;
   uint64_t evaluations_ = 0, final_evaluations_ = 0;
   double bound_ = 0, texture_bound_ = 0;
   AttributeState attrs_;  // §6: per-corner attributes and seams (src/simplify/attributes.h)
@@ -106,14 +115,72 @@ void Simplifier::evaluate_all() {
 }
 
 void Simplifier::evaluate_and_push(uint32_t h) {
+  CollapseEvaluation ev = evaluate_collapse(view(), h, eval_options_);
+  push_evaluated(h, ev.ok() ? ev.bound : std::numeric_limits<double>::infinity());
+}
+
+// Edges that cannot be collapsed now stay in the queue at infinite cost: if a later collapse
+// nearby marks them dirty, they are looked at again once everything finite has gone.
+void Simplifier::push_evaluated(uint32_t h, double cost) {
   ++version_[h];
   dirty_[h] = 0;
   ++evaluations_;
-  CollapseEvaluation ev = evaluate_collapse(view(), h, eval_options_);
-  // Edges that cannot be collapsed now stay in the queue at infinite cost: if a later collapse
-  // nearby marks them dirty, they are looked at again once everything finite has gone.
-  cost_[h] = ev.ok() ? ev.bound : std::numeric_limits<double>::infinity();
-  queue_.push({cost_[h], h, version_[h]});
+  cost_[h] = cost;
+  queue_.push({cost, h, version_[h]});
+}
+
+// Several threads, and `first` (just popped) is dirty: the dirty entries right behind it are
+// re-evaluated together, speculatively, against the same mesh; then the results are taken in
+// the order the one-at-a-time loop would have taken them. That loop pops the next entry only
+// while its key comes before every cost re-evaluated so far (else the smallest of those is clean
+// on top and is collapsed); from the first entry that fails this, the results are dropped and
+// the entries go back unchanged. The collapses, their order and the counters are therefore
+// exactly those of one thread; only the dropped evaluations are extra work.
+void Simplifier::reevaluate_ahead(const QueueEntry& first) {
+  ahead_.assign(1, first);
+  const size_t limit = static_cast<size_t>(4 * concurrency_);
+  while (!queue_.empty() && ahead_.size() < limit) {
+    const QueueEntry next = queue_.top();
+    const uint32_t h = next.h;
+    if (!conn_.tri_alive[tri_of(h)] || canonical(h) != h || next.version != version_[h]) {
+      queue_.pop();  // stale: the loop would drop it too
+      continue;
+    }
+    if (!dirty_[h]) break;
+    ahead_.push_back(next);
+    queue_.pop();
+  }
+  ahead_cost_.resize(ahead_.size());
+  const MeshView v = view();
+  tbb::parallel_for(size_t{0}, ahead_.size(), size_t{1}, [&](size_t i) {
+    CollapseEvaluation ev = evaluate_collapse(v, ahead_[i].h, eval_options_);
+    ahead_cost_[i] = ev.ok() ? ev.bound : std::numeric_limits<double>::infinity();
+  });
+  QueueEntry best{std::numeric_limits<double>::infinity(), ~uint32_t{0}, 0};  // smallest taken so far
+  size_t i = 0;
+  for (; i < ahead_.size(); ++i) {
+    if (i > 0 && !(best < ahead_[i])) break;  // `best` would pop first (x < y: y pops before x)
+    push_evaluated(ahead_[i].h, ahead_cost_[i]);
+    const QueueEntry taken{ahead_cost_[i], ahead_[i].h, 0};
+    if (i == 0 || best < taken) best = taken;
+  }
+  for (; i < ahead_.size(); ++i) queue_.push(ahead_[i]);
+}
+
+// Edges evaluated against one unchanging mesh, in parallel when there are several threads, then
+// pushed in the given order.
+void Simplifier::evaluate_now(const std::vector<uint32_t>& edges) {
+  if (concurrency_ < 2 || edges.size() < 2) {
+    for (uint32_t h : edges) evaluate_and_push(h);
+    return;
+  }
+  ahead_cost_.resize(edges.size());
+  const MeshView v = view();
+  tbb::parallel_for(size_t{0}, edges.size(), size_t{1}, [&](size_t i) {
+    CollapseEvaluation ev = evaluate_collapse(v, edges[i], eval_options_);
+    ahead_cost_[i] = ev.ok() ? ev.bound : std::numeric_limits<double>::infinity();
+  });
+  for (size_t i = 0; i < edges.size(); ++i) push_evaluated(edges[i], ahead_cost_[i]);
 }
 
 // §7.1: the edge keeps its last known cost in the queue but must be re-evaluated before use. A
@@ -123,7 +190,7 @@ void Simplifier::mark_dirty(uint32_t h) {
   // An edge that could not be collapsed has no meaningful queue position: find out now whether
   // the change made it collapsible (otherwise it would wait behind every finite entry).
   if (cost_[h] == std::numeric_limits<double>::infinity()) {
-    evaluate_and_push(h);
+    immediate_.push_back(h);  // evaluated by the caller, together with the others
     return;
   }
   if (dirty_[h]) return;
@@ -165,19 +232,23 @@ void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) 
   if (conn_.is_border_vertex(a)) touch_around(conn_.origin(prev_he(around.back())));
   std::sort(affected_.begin(), affected_.end());
   affected_.erase(std::unique(affected_.begin(), affected_.end()), affected_.end());
+  immediate_.clear();
   for (uint32_t e : affected_) {
     if (options_.strategy == Strategy::Complete) {
-      evaluate_and_push(e);
+      immediate_.push_back(e);
     } else {
       mark_dirty(e);
     }
   }
+  evaluate_now(immediate_);
 }
 
 SimplifyResult Simplifier::run(const Mesh& mesh) {
   SimplifyResult result;
   result.pm.base = mesh;
   result.pm.triangles_after.push_back(conn_.alive_triangles);
+  concurrency_ = static_cast<int>(std::min<size_t>(tbb::this_task_arena::max_concurrency(),
+                                                   tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
   evaluate_all();
   result.stop = StopReason::NothingCollapsible;
   while (!queue_.empty()) {
@@ -190,7 +261,8 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
     const uint32_t h = top.h;
     if (!conn_.tri_alive[tri_of(h)] || canonical(h) != h || top.version != version_[h]) continue;
     if (dirty_[h]) {  // §7.1: re-evaluate, put back, pick again
-      evaluate_and_push(h);
+      if (concurrency_ > 1) reevaluate_ahead(top);
+      else evaluate_and_push(h);
       continue;
     }
     if (top.cost == std::numeric_limits<double>::infinity()) continue;  // clean and not collapsible

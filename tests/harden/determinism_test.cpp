@@ -11,6 +11,9 @@
 #include <cinttypes>
 #include <cstdio>
 
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/task_arena.h>
+
 #include "boundlod/generate.h"
 #include "boundlod/io.h"
 #include "boundlod/measure.h"
@@ -76,6 +79,28 @@ TEST(Determinism, BunnyProgressiveMeshHash) {
   const uint64_t second = simplify_and_hash(m, target);
   EXPECT_EQ(first, second) << "two runs in one process differ";
   EXPECT_EQ(first, kBunnyHash) << "progressive mesh changed; if intended, update kBunnyHash";
+}
+
+// Several threads re-evaluate the dirty edges at the top of the queue speculatively and take the
+// results in the one-thread order (simplify.cpp, reevaluate_ahead): the collapses and the counters
+// must be those of one thread, for both strategies. Four threads are forced, so this runs the
+// parallel path on any machine.
+TEST(Determinism, OneThreadAndFourGiveTheSameCollapsesAndCounts) {
+  const Mesh m = make_wrinkled_torus(40);
+  for (Strategy strategy : {Strategy::Lazy, Strategy::Complete}) {
+    auto run = [&](int threads) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      tbb::task_arena arena(threads);
+      SimplifyResult r;
+      arena.execute([&] { r = simplify(m, {.target_triangles = 100, .strategy = strategy}); });
+      return r;
+    };
+    const SimplifyResult one = run(1), four = run(4);
+    EXPECT_EQ(hash_progressive_mesh(one.pm), hash_progressive_mesh(four.pm));
+    EXPECT_EQ(one.evaluations, four.evaluations);
+    EXPECT_EQ(one.collapses, four.collapses);
+    EXPECT_EQ(one.triangles, four.triangles);
+  }
 }
 
 }  // namespace
