@@ -19,6 +19,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <oneapi/tbb/global_control.h>
+
 #include "boundlod/measure.h"
 #include "boundlod/simplify.h"
 #include "mesh/connectivity.h"
@@ -70,6 +72,10 @@ void check_level(const ProgressiveMesh& pm, const Mesh& reference, size_t k) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  // One thread: the coverage counters that every comparison updates are shared, and two threads
+  // updating them made each input about 7 times slower (60 corpus inputs: 66 s on two cores,
+  // 9.5 s on one). The meshes are far too small for the simplifier's threads to matter.
+  static tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   const fuzz::SimplifyInput in = fuzz::decode_simplify_input(data, size);
   if (in.mesh.triangles.empty()) return 0;
 
