@@ -65,6 +65,11 @@ class Simplifier {
   }
   uint32_t canonical(uint32_t h) const { return conn_.twin[h] != kNone && conn_.twin[h] < h ? conn_.twin[h] : h; }
   void evaluate_all();
+  bool current(const QueueEntry& e) const {
+    return conn_.tri_alive[tri_of(e.h)] && canonical(e.h) == e.h && e.version == version_[e.h];
+  }
+  double cost_of(const MeshView& v, uint32_t h) const;
+  void costs_of(const std::vector<uint32_t>& edges);
   void evaluate_and_push(uint32_t h);
   void push_evaluated(uint32_t h, double cost);
   void reevaluate_ahead(const QueueEntry& first);
@@ -84,8 +89,9 @@ class Simplifier {
   std::vector<double> cost_;       // last evaluated bound per half-edge (infinity: not collapsible)
   std::priority_queue<QueueEntry> queue_;
   std::vector<uint32_t> affected_, ring_;
-  std::vector<QueueEntry> ahead_;   // reevaluate_ahead: dirty entries taken off the queue
-  std::vector<double> ahead_cost_;  // their costs, evaluated together
+  std::vector<QueueEntry> ahead_;       // reevaluate_ahead: dirty entries taken off the queue
+  std::vector<uint32_t> ahead_edges_;   // their half-edges
+  std::vector<double> batch_cost_;      // costs_of: the costs of the edges given
   std::vector<uint32_t> immediate_;  // collapse: non-collapsible edges to look at again now
   int concurrency_ = 1;
   uint64_t evaluations_ = 0, final_evaluations_ = 0;
@@ -101,9 +107,7 @@ void Simplifier::evaluate_all() {
   const MeshView v = view();
   tbb::parallel_for(tbb::blocked_range<uint32_t>(0, n, 512), [&](const tbb::blocked_range<uint32_t>& r) {
     for (uint32_t h = r.begin(); h < r.end(); ++h) {
-      if (canonical(h) != h) continue;
-      CollapseEvaluation ev = evaluate_collapse(v, h, eval_options_);
-      cost_[h] = ev.ok() ? ev.bound : std::numeric_limits<double>::infinity();
+      if (canonical(h) == h) cost_[h] = cost_of(v, h);
     }
   });
   for (uint32_t h = 0; h < n; ++h) {
@@ -114,10 +118,25 @@ void Simplifier::evaluate_all() {
   }
 }
 
-void Simplifier::evaluate_and_push(uint32_t h) {
-  CollapseEvaluation ev = evaluate_collapse(view(), h, eval_options_);
-  push_evaluated(h, ev.ok() ? ev.bound : std::numeric_limits<double>::infinity());
+// The queue key of h: its bound, or infinity when it cannot be collapsed now.
+double Simplifier::cost_of(const MeshView& v, uint32_t h) const {
+  CollapseEvaluation ev = evaluate_collapse(v, h, eval_options_);
+  return ev.ok() ? ev.bound : std::numeric_limits<double>::infinity();
 }
+
+// batch_cost_[i] = cost of edges[i], all against the same mesh: in parallel when there are
+// several threads and several edges.
+void Simplifier::costs_of(const std::vector<uint32_t>& edges) {
+  batch_cost_.resize(edges.size());
+  const MeshView v = view();
+  if (concurrency_ < 2 || edges.size() < 2) {
+    for (size_t i = 0; i < edges.size(); ++i) batch_cost_[i] = cost_of(v, edges[i]);
+    return;
+  }
+  tbb::parallel_for(size_t{0}, edges.size(), size_t{1}, [&](size_t i) { batch_cost_[i] = cost_of(v, edges[i]); });
+}
+
+void Simplifier::evaluate_and_push(uint32_t h) { push_evaluated(h, cost_of(view(), h)); }
 
 // Edges that cannot be collapsed now stay in the queue at infinite cost: if a later collapse
 // nearby marks them dirty, they are looked at again once everything finite has gone.
@@ -138,49 +157,35 @@ void Simplifier::push_evaluated(uint32_t h, double cost) {
 // exactly those of one thread; only the dropped evaluations are extra work.
 void Simplifier::reevaluate_ahead(const QueueEntry& first) {
   ahead_.assign(1, first);
+  ahead_edges_.assign(1, first.h);
   const size_t limit = static_cast<size_t>(4 * concurrency_);
   while (!queue_.empty() && ahead_.size() < limit) {
     const QueueEntry next = queue_.top();
-    const uint32_t h = next.h;
-    if (!conn_.tri_alive[tri_of(h)] || canonical(h) != h || next.version != version_[h]) {
+    if (!current(next)) {
       queue_.pop();  // stale: the loop would drop it too
       continue;
     }
-    if (!dirty_[h]) break;
+    if (!dirty_[next.h]) break;
     ahead_.push_back(next);
+    ahead_edges_.push_back(next.h);
     queue_.pop();
   }
-  ahead_cost_.resize(ahead_.size());
-  const MeshView v = view();
-  tbb::parallel_for(size_t{0}, ahead_.size(), size_t{1}, [&](size_t i) {
-    CollapseEvaluation ev = evaluate_collapse(v, ahead_[i].h, eval_options_);
-    ahead_cost_[i] = ev.ok() ? ev.bound : std::numeric_limits<double>::infinity();
-  });
+  costs_of(ahead_edges_);
   QueueEntry best{std::numeric_limits<double>::infinity(), ~uint32_t{0}, 0};  // smallest taken so far
   size_t i = 0;
   for (; i < ahead_.size(); ++i) {
     if (i > 0 && !(best < ahead_[i])) break;  // `best` would pop first (x < y: y pops before x)
-    push_evaluated(ahead_[i].h, ahead_cost_[i]);
-    const QueueEntry taken{ahead_cost_[i], ahead_[i].h, 0};
+    push_evaluated(ahead_[i].h, batch_cost_[i]);
+    const QueueEntry taken{batch_cost_[i], ahead_[i].h, 0};
     if (i == 0 || best < taken) best = taken;
   }
   for (; i < ahead_.size(); ++i) queue_.push(ahead_[i]);
 }
 
-// Edges evaluated against one unchanging mesh, in parallel when there are several threads, then
-// pushed in the given order.
+// Edges evaluated against one unchanging mesh (together, see costs_of), then pushed in order.
 void Simplifier::evaluate_now(const std::vector<uint32_t>& edges) {
-  if (concurrency_ < 2 || edges.size() < 2) {
-    for (uint32_t h : edges) evaluate_and_push(h);
-    return;
-  }
-  ahead_cost_.resize(edges.size());
-  const MeshView v = view();
-  tbb::parallel_for(size_t{0}, edges.size(), size_t{1}, [&](size_t i) {
-    CollapseEvaluation ev = evaluate_collapse(v, edges[i], eval_options_);
-    ahead_cost_[i] = ev.ok() ? ev.bound : std::numeric_limits<double>::infinity();
-  });
-  for (size_t i = 0; i < edges.size(); ++i) push_evaluated(edges[i], ahead_cost_[i]);
+  costs_of(edges);
+  for (size_t i = 0; i < edges.size(); ++i) push_evaluated(edges[i], batch_cost_[i]);
 }
 
 // §7.1: the edge keeps its last known cost in the queue but must be re-evaluated before use. A
@@ -259,7 +264,7 @@ SimplifyResult Simplifier::run(const Mesh& mesh) {
     QueueEntry top = queue_.top();
     queue_.pop();
     const uint32_t h = top.h;
-    if (!conn_.tri_alive[tri_of(h)] || canonical(h) != h || top.version != version_[h]) continue;
+    if (!current(top)) continue;
     if (dirty_[h]) {  // §7.1: re-evaluate, put back, pick again
       if (concurrency_ > 1) reevaluate_ahead(top);
       else evaluate_and_push(h);
