@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +15,7 @@
 #include "mesh/connectivity.h"
 #include "mesh/split.h"
 #include "simplify/attributes.h"
+#include "simplify/edge_queue.h"
 
 namespace boundlod {
 
@@ -30,21 +30,13 @@ const char* stop_reason_name(StopReason r) {
 
 namespace {
 
-struct QueueEntry {
-  double cost;
-  uint32_t h;
-  uint32_t version;
-  bool operator<(const QueueEntry& o) const {  // min-heap on cost, ties by half-edge id
-    return cost != o.cost ? cost > o.cost : h > o.h;
-  }
-};
-
 class Simplifier {
  public:
   Simplifier(const Mesh& mesh, const SimplifyOptions& options, std::vector<uint8_t> locked)
       : options_(options), locked_(std::move(locked)), positions_(mesh.positions), conn_(build_connectivity(mesh.triangles, mesh.positions.size())),
         boxes_(mesh.triangles.size()), version_(conn_.twin.size(), 0), dirty_(conn_.twin.size(), 0),
-        cost_(conn_.twin.size(), std::numeric_limits<double>::infinity()), attrs_(mesh, conn_, options) {
+        cost_(conn_.twin.size(), std::numeric_limits<double>::infinity()), queue_(conn_.twin.size()),
+        attrs_(mesh, conn_, options) {
     // The queue is ordered by the bound at the paper's height (§5.2), which is cheap; the collapse
     // itself, when chosen, re-evaluates with the height that minimises the bound directly, which
     // can only lower it (minimise_box_bound never returns a worse height).
@@ -87,7 +79,7 @@ class Simplifier {
   std::vector<uint32_t> version_;  // per half-edge: bumps whenever its queue entry goes stale
   std::vector<uint8_t> dirty_;     // lazy strategy: needs re-evaluation before use
   std::vector<double> cost_;       // last evaluated bound per half-edge (infinity: not collapsible)
-  std::priority_queue<QueueEntry> queue_;
+  EdgeQueue queue_;                // one entry per edge: its latest (simplify/edge_queue.h)
   std::vector<uint32_t> affected_, ring_;
   std::vector<QueueEntry> ahead_;       // reevaluate_ahead: dirty entries taken off the queue
   std::vector<uint32_t> ahead_edges_;   // their half-edges
@@ -174,10 +166,10 @@ void Simplifier::reevaluate_ahead(const QueueEntry& first) {
   QueueEntry best{std::numeric_limits<double>::infinity(), ~uint32_t{0}, 0};  // smallest taken so far
   size_t i = 0;
   for (; i < ahead_.size(); ++i) {
-    if (i > 0 && !(best < ahead_[i])) break;  // `best` would pop first (x < y: y pops before x)
+    if (i > 0 && !pops_before(ahead_[i], best)) break;  // `best` would pop first
     push_evaluated(ahead_[i].h, batch_cost_[i]);
     const QueueEntry taken{batch_cost_[i], ahead_[i].h, 0};
-    if (i == 0 || best < taken) best = taken;
+    if (i == 0 || pops_before(taken, best)) best = taken;
   }
   for (; i < ahead_.size(); ++i) queue_.push(ahead_[i]);
 }

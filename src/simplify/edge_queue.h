@@ -1,0 +1,54 @@
+// The greedy loop's priority queue (§3.1, §7.1): edges by increasing cost, ties by half-edge id.
+//
+// It holds at most one entry per half-edge: pushing an edge that is already queued replaces its
+// entry (and moves it to its new place). A plain std::priority_queue would instead keep every
+// superseded entry until it surfaced — on the bunny about as many as there are evaluations — so
+// its heap outgrew the caches and popping from it was a sixth of the loop's cycles (perf,
+// session 6). Since the loop only ever uses an edge's latest entry, dropping the older ones on
+// push changes nothing but the memory touched: the entries it pops, in order, are the same.
+//
+// A 4-ary heap: half the levels of a binary one, and a node's four children share a cache line.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace boundlod {
+
+struct QueueEntry {
+  double cost;
+  uint32_t h;        // the edge's canonical half-edge
+  uint32_t version;  // the caller's stamp, returned as given
+};
+
+// a comes out before b: smaller cost, then smaller half-edge id (a strict total order per edge).
+inline bool pops_before(const QueueEntry& a, const QueueEntry& b) {
+  return a.cost != b.cost ? a.cost < b.cost : a.h < b.h;
+}
+
+class EdgeQueue {
+ public:
+  explicit EdgeQueue(size_t half_edges) : slot_(half_edges, kAbsent) {}
+
+  bool empty() const { return heap_.empty(); }
+  size_t size() const { return heap_.size(); }
+  const QueueEntry& top() const { return heap_.front(); }
+  void pop();
+  // Inserts e, or replaces the entry of e.h if it is queued.
+  void push(const QueueEntry& e);
+
+ private:
+  static constexpr uint32_t kAbsent = 0xffffffffu;
+  void place(size_t i, const QueueEntry& e) {
+    heap_[i] = e;
+    slot_[e.h] = static_cast<uint32_t>(i);
+  }
+  void sift_up(size_t i, QueueEntry e);
+  void sift_down(size_t i, QueueEntry e);
+
+  std::vector<QueueEntry> heap_;
+  std::vector<uint32_t> slot_;  // per half-edge: its index in heap_, or kAbsent
+};
+
+}  // namespace boundlod
