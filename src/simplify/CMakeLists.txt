@@ -2,6 +2,7 @@
 target_sources(boundlod PRIVATE
   attributes.cpp
   edge_queue.cpp
+  locality.cpp
   normals.cpp
   progressive.cpp
   scene.cpp

@@ -16,6 +16,7 @@
 #include "mesh/split.h"
 #include "simplify/attributes.h"
 #include "simplify/edge_queue.h"
+#include "simplify/locality.h"
 
 namespace boundlod {
 
@@ -47,7 +48,7 @@ class Simplifier {
     final_options_.height = options.paper_height ? HeightRule::MinIncremental : HeightRule::MinBoxBound;
   }
 
-  SimplifyResult run(const Mesh& mesh);
+  SimplifyResult run();  // the progressive mesh without its base (the caller sets it)
 
  private:
   MeshView view() const {
@@ -240,9 +241,8 @@ void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) 
   evaluate_now(immediate_);
 }
 
-SimplifyResult Simplifier::run(const Mesh& mesh) {
+SimplifyResult Simplifier::run() {
   SimplifyResult result;
-  result.pm.base = mesh;
   result.pm.triangles_after.push_back(conn_.alive_triangles);
   concurrency_ = static_cast<int>(std::min<size_t>(tbb::this_task_arena::max_concurrency(),
                                                    tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
@@ -320,8 +320,16 @@ SimplifyResult simplify(const Mesh& input, const SimplifyOptions& options) {
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) on_degenerate[t[0]] = on_degenerate[t[1]] = on_degenerate[t[2]] = 1;
   SplitStats split = make_manifold(mesh);
   for (size_t v = 0; v < on_degenerate.size(); ++v) split.junction[v] |= on_degenerate[v];
-  Simplifier s(mesh, options, std::move(split.junction));
-  SimplifyResult r = s.run(mesh);
+  // Simplified in Morton order for memory locality, recorded in the caller's (simplify/locality.h).
+  const Renumbering order = spatial_order(mesh);
+  SimplifyResult r;
+  {
+    const Mesh local = renumbered(mesh, order);
+    Simplifier s(local, options, renumbered_flags(split.junction, order));
+    r = s.run();
+  }
+  restore_numbering(r.pm, order);
+  r.pm.base = std::move(mesh);
   r.pm.vertex_origin = std::move(split.origin);
   return r;
 }

@@ -59,9 +59,9 @@ uint64_t simplify_and_hash(const Mesh& m, uint32_t target) {
   return hash_progressive_mesh(r.pm);
 }
 
-// Recorded after the golden-section and projection-margin changes (history in docs/hardening.md).
-constexpr uint64_t kTorusHash = 0x1468b4c41cc12981ull;
-constexpr uint64_t kBunnyHash = 0xf47a61e53c20fb44ull;
+// Recorded after the Morton renumbering of session 6 (history in docs/hardening.md).
+constexpr uint64_t kTorusHash = 0xc79878ca64478895ull;
+constexpr uint64_t kBunnyHash = 0x8c0b94fc5fc75475ull;
 
 TEST(Determinism, WrinkledTorusProgressiveMeshHash) {
   const Mesh m = make_wrinkled_torus(40);
