@@ -94,13 +94,13 @@ inline Sign orient2d(Vec2 a, Vec2 b, Vec2 c) {
   const double detleft = (a.x - c.x) * (b.y - c.y);
   const double detright = (a.y - c.y) * (b.x - c.x);
   const double det = detleft - detright;
-  // Shortcut (Shewchuk): when the two products are nonzero with opposite signs, no cancellation
-  // is possible. Rounding never flips the sign of a nonzero difference or product, so the signs
-  // of the computed products are the exact ones and det has the sign of detleft.
-  if ((detleft > 0 && detright < 0) || (detleft < 0 && detright > 0))
-    return detleft > 0 ? Sign::Positive : Sign::Negative;
-  const double permanent = std::fabs(detleft) + std::fabs(detright);
-  return sign_of(detail::bounded(det, kOrient2dErrBound * permanent, kOrient2dUnderflowGuard));
+  // No shortcut for products of opposite signs (Shewchuk's): there |det| is the permanent itself,
+  // which passes the bound below unless the permanent is below the underflow guard or overflows
+  // (then the answer is Uncertain: more cautious, never wrong). The shortcut's branch depended on the
+  // products' signs and was mispredicted about half the time: with the select below, orient2d
+  // has no data-dependent branch (perf, session 6).
+  const double error = detail::next_up(kOrient2dErrBound * (std::fabs(detleft) + std::fabs(detright)) + kOrient2dUnderflowGuard);
+  return static_cast<Sign>(static_cast<int>(det > error) - static_cast<int>(-det > error));
 }
 
 }  // namespace boundlod::geom

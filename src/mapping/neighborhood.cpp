@@ -5,31 +5,35 @@
 namespace boundlod {
 namespace {
 
-// Appends the triangles around v (fan order, starting at its border edge if any), except the
-// ones given (the triangles of edge a–b, which are in both fans).
-void append_fan(const Connectivity& c, uint32_t v, uint32_t skip0, uint32_t skip1, std::vector<uint32_t>& tris) {
+// Appends v's outgoing half-edges (fan order, starting at its border edge if any), except those
+// of the triangles given (the triangles of edge a–b, which are in both fans). Half-edge 3·t + k
+// leaves v at corner k of triangle t: the corner is known without comparing vertex ids.
+void append_fan(const Connectivity& c, uint32_t v, uint32_t skip0, uint32_t skip1, std::vector<uint32_t>& hes) {
   const uint32_t start = c.vertex_he[v];
   if (start == kNone) return;
   uint32_t h = start;
   do {
     const uint32_t t = tri_of(h);
-    if (t != skip0 && t != skip1) tris.push_back(t);
+    if (t != skip0 && t != skip1) hes.push_back(h);
     h = c.ccw_next(h);
   } while (h != kNone && h != start);
 }
 
-// True if some value occurs twice in v (quadratic for the usual small rings, else sorted).
-bool has_duplicate(const std::vector<uint32_t>& v) {
-  if (v.size() <= 32) {
-    for (size_t i = 1; i < v.size(); ++i)
-      for (size_t j = 0; j < i; ++j)
-        if (v[i] == v[j]) return true;
-    return false;
+// True if a ring vertex occurs twice or is a or b (then the neighbourhood is not a disc). Marks
+// in a per-thread array indexed by vertex: no data-dependent branch, linear in the ring.
+bool ring_repeats(size_t vertex_count, uint32_t a, uint32_t b, const std::vector<uint32_t>& ring) {
+  thread_local std::vector<uint32_t> seen;
+  thread_local uint32_t stamp = 0;
+  if (seen.size() < vertex_count) seen.assign(vertex_count, 0), stamp = 0;
+  if (++stamp == 0) std::fill(seen.begin(), seen.end(), 0), stamp = 1;
+  seen[a] = stamp;
+  seen[b] = stamp;
+  bool repeat = false;
+  for (uint32_t v : ring) {
+    repeat |= seen[v] == stamp;
+    seen[v] = stamp;
   }
-  thread_local std::vector<uint32_t> sorted;
-  sorted = v;
-  std::sort(sorted.begin(), sorted.end());
-  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+  return repeat;
 }
 
 }  // namespace
@@ -90,35 +94,32 @@ bool gather_neighborhood(const Connectivity& c, uint32_t h, EdgeNeighborhood& ou
   out.fan_b.clear();
   out.a = c.origin(h);
   out.b = c.target(h);
+  // The fans as outgoing half-edges: a's first, then b's without the triangles of edge a–b
+  // (t0, t1: the only triangles with both a and b, since the surface is a manifold; they die).
   thread_local std::vector<uint32_t> all;
   all.clear();
-  // The triangles of edge a–b are in both fans: a's fan has them, b's skips them.
   const uint32_t t0 = tri_of(h), t1 = c.twin[h] == kNone ? kNone : tri_of(c.twin[h]);
   append_fan(c, out.a, kNone, kNone, all);
+  const size_t na = all.size();
   append_fan(c, out.b, t0, t1, all);
 
   thread_local std::vector<LinkEdge> link;
   thread_local std::vector<int> link_of;  // per entry of `all`: its link edge, or −1 (it dies)
   link.clear();
   link_of.clear();
-  for (uint32_t t : all) {
-    const uint32_t* v = &c.he_vertex[3 * t];
-    int k = -1, moved = 0;
-    for (int i = 0; i < 3; ++i)
-      if (v[i] == out.a || v[i] == out.b) k = i, ++moved;
-    if (moved == 2) {  // a triangle of the collapsed edge: it dies
+  for (uint32_t g : all) {
+    const uint32_t t = tri_of(g);
+    if (t == t0 || t == t1) {
       link_of.push_back(-1);
       continue;
     }
+    // g runs from the fan's centre to `from`; the triangle's third corner is `to`.
     link_of.push_back(static_cast<int>(link.size()));
-    link.push_back({v[(k + 1) % 3], v[(k + 2) % 3], t});
+    link.push_back({c.target(g), c.origin(prev_he(g)), t});
   }
   if (link.empty()) return false;
   if (!chain_link(link, c.is_border_vertex(out.a) || c.is_border_vertex(out.b), out)) return false;
-  // Each ring vertex once: otherwise the neighbourhood is not a disc.
-  if (has_duplicate(out.ring)) return false;
-  for (uint32_t v : out.ring)
-    if (v == out.a || v == out.b) return false;
+  if (ring_repeats(c.vertex_he.size(), out.a, out.b, out.ring)) return false;
 
   auto local = [&out](uint32_t v) {
     if (v == out.a) return 0;
@@ -127,27 +128,28 @@ bool gather_neighborhood(const Connectivity& c, uint32_t h, EdgeNeighborhood& ou
   };
   const int m = out.ring_size();
   for (size_t n = 0; n < all.size(); ++n) {
-    const uint32_t* v = &c.he_vertex[3 * all[n]];
-    const int k = static_cast<int>(out.old_tris.size());
+    const uint32_t g = all[n];
+    const int k = static_cast<int>(n);  // its index in old_tris
     std::array<int, 3> lt;
-    if (link_of[n] < 0) {
+    if (link_of[n] < 0) {  // a dying triangle: a, b and a ring vertex
+      const uint32_t* v = &c.he_vertex[3 * tri_of(g)];
       lt = {local(v[0]), local(v[1]), local(v[2])};
+      for (int x : lt)
+        if (x >= 2 + m) return false;  // a vertex outside the ring: not a disc
     } else {
-      // A surviving triangle (g's end, from, to): from is at ring position pos, to follows it.
-      const int pos = link[link_of[n]].pos;
-      for (int i = 0; i < 3; ++i)
-        lt[i] = v[i] == out.a ? 0 : v[i] == out.b ? 1 : v[i] == link[link_of[n]].from ? 2 + pos : 2 + (pos + 1) % m;
+      // A surviving triangle (centre, from, to), centre at corner g mod 3: from is at ring
+      // position pos and to follows it.
+      const int pos = link[link_of[n]].pos, corner = static_cast<int>(g % 3);
+      lt[corner] = n < na ? 0 : 1;
+      lt[corner == 2 ? 0 : corner + 1] = 2 + pos;
+      lt[corner == 0 ? 2 : corner - 1] = 2 + (pos + 1 == m ? 0 : pos + 1);
     }
     out.old_tris.push_back(lt);
-    out.old_tri_ids.push_back(all[n]);
-    for (int i = 0; i < 3; ++i) {
-      if (v[i] == out.a) out.fan_a.push_back(k);
-      if (v[i] == out.b) out.fan_b.push_back(k);
-    }
+    out.old_tri_ids.push_back(tri_of(g));
+    // a's fan is a's walk; b's fan is the dying triangles (in a's walk) and b's walk, in order.
+    if (n < na) out.fan_a.push_back(k);
+    if (n >= na || link_of[n] < 0) out.fan_b.push_back(k);
   }
-  for (const auto& t : out.old_tris)
-    for (int v : t)
-      if (v >= 2 + out.ring_size()) return false;  // a vertex outside the ring: not a disc
   return true;
 }
 

@@ -25,28 +25,41 @@ double smallest_angle_sine(Vec2 a, Vec2 b, Vec2 c) {
   return denom > 0 ? area2 / denom : 0;
 }
 
+namespace {
+
+// The corner of t at `center` (t has it), and the two after it: by arithmetic on comparisons, not
+// by branches (which corner it is varies at random, and a mispredicted branch costs more than the
+// comparisons: callgrind's branch simulation, session 6).
+struct Corners {
+  int next, after;
+};
+Corners corners_after(const std::array<int, 3>& t, int center) {
+  const int r = static_cast<int>(t[1] == center) + 2 * static_cast<int>(t[2] == center);
+  return {t[r == 2 ? 0 : r + 1], t[r == 0 ? 2 : r - 1]};
+}
+
+// Edge x → y crosses the horizontal line through c going up (half-open: each crossing counts once).
+bool upward_across(Vec2 c, Vec2 x, Vec2 y) { return static_cast<int>(x.y < c.y) & static_cast<int>(c.y <= y.y); }
+
+}  // namespace
+
 double fan_angle_sum(const std::vector<std::array<int, 3>>& tris, const std::vector<int>& fan, int center,
                      const Vec2* q) {
   double sum = 0;
   for (int k : fan) {
-    const auto& t = tris[k];
-    int r = t[0] == center ? 0 : (t[1] == center ? 1 : 2);
-    Vec2 x = q[t[(r + 1) % 3]] - q[center], y = q[t[(r + 2) % 3]] - q[center];
+    const Corners r = corners_after(tris[k], center);
+    Vec2 x = q[r.next] - q[center], y = q[r.after] - q[center];
     sum += std::atan2(cross(x, y), dot(x, y));
   }
   return sum;
 }
 
-namespace {
-bool upward_across(Vec2 c, Vec2 x, Vec2 y) { return x.y < c.y && c.y <= y.y; }
-}  // namespace
 
 int fan_winding(const std::vector<std::array<int, 3>>& tris, const std::vector<int>& fan, int center, const Vec2* q) {
   int k = 0;
   for (int f : fan) {
-    const auto& t = tris[f];
-    const int r = t[0] == center ? 0 : (t[1] == center ? 1 : 2);
-    k += upward_across(q[center], q[t[(r + 1) % 3]], q[t[(r + 2) % 3]]);
+    const Corners r = corners_after(tris[f], center);
+    k += upward_across(q[center], q[r.next], q[r.after]);
   }
   return k;
 }

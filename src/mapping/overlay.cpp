@@ -94,10 +94,13 @@ Vec3 old_surface(const OverlayInput& in, int k, Vec2 x) {
   return w[0] * in.local_pos[t[0]] + w[1] * in.local_pos[t[1]] + w[2] * in.local_pos[t[2]];
 }
 
-// Conservative point-in-triangle: false only when x is certainly outside.
+// Conservative point-in-triangle: false only when x is certainly outside. All three signs are
+// computed and combined without short-circuit branches, which were mispredicted more often than
+// not (callgrind's branch simulation, session 6).
 bool may_contain(Vec2 a, Vec2 b, Vec2 c, Vec2 x) {
-  return geom::orient2d(a, b, x) != Sign::Negative && geom::orient2d(b, c, x) != Sign::Negative &&
-         geom::orient2d(c, a, x) != Sign::Negative;
+  return static_cast<int>(geom::orient2d(a, b, x) != Sign::Negative) &
+         static_cast<int>(geom::orient2d(b, c, x) != Sign::Negative) &
+         static_cast<int>(geom::orient2d(c, a, x) != Sign::Negative);
 }
 
 // An old vertex (a or b) lies in some new triangle(s): the new surface there vs. the vertex itself.
@@ -149,13 +152,12 @@ bool add_generated_vertex(const OverlayInput& in, std::vector<CellPoint>& out) {
 // Ring vertex i: both surfaces pass through it (D = 0), but boxes still propagate there.
 void add_ring_vertices(const OverlayInput& in, const NewFan& fan, std::vector<CellPoint>& out) {
   const int m = in.nb->ring_size();
-  uint64_t old_masks[64];  // per ring vertex: the old triangles at it
-  std::fill_n(old_masks, m, 0);
+  uint64_t old_masks[2 + 64];  // per local vertex: the old triangles at it (a and b unused)
+  std::fill_n(old_masks, 2 + m, 0);
   for (int k = 0; k < static_cast<int>(in.nb->old_tris.size()); ++k)
-    for (int v : in.nb->old_tris[k])
-      if (v >= 2) old_masks[v - 2] |= bit(k);
+    for (int v : in.nb->old_tris[k]) old_masks[v] |= bit(k);  // no test for v ≥ 2: no branch
   for (int i = 0; i < m; ++i)
-    out.push_back({in.local_q[2 + i], {0, 0, 0}, 0.0, old_masks[i], fan.sides[i]});
+    out.push_back({in.local_q[2 + i], {0, 0, 0}, 0.0, old_masks[2 + i], fan.sides[i]});
 }
 
 // Interval [lo, hi] ⊂ [0, 1] that certainly contains the parameter s of the crossing of segment

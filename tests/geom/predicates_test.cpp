@@ -109,9 +109,10 @@ TEST(Predicates, NonFiniteAndOverflowAreUncertain) {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = HUGE_VAL;
   EXPECT_EQ(orient2d({nan, 0}, {1, 0}, {0, 1}), Sign::Uncertain);
   EXPECT_EQ(orient2d({inf, 0}, {1, 0}, {0, 1}), Sign::Uncertain);
-  // Overflowing products keep their signs, so the opposite-sign shortcut is still right here...
-  EXPECT_EQ(orient2d({1e300, 1e300}, {-1e300, 1e300}, {0, -1e300}), Sign::Positive);
-  // ...but a cancellation of overflowed terms is not decided.
+  // Overflowed products of opposite signs: their infinite bound leaves even this undecided (no
+  // opposite-sign shortcut since session 6; Uncertain is the cautious answer)...
+  EXPECT_EQ(orient2d({1e300, 1e300}, {-1e300, 1e300}, {0, -1e300}), Sign::Uncertain);
+  // ...and so is a cancellation of overflowed terms.
   EXPECT_EQ(orient2d({1e300, 1e300}, {-1e300, -1e300}, {1e300, 1e300}), Sign::Uncertain);
   EXPECT_EQ(orient2d({0, 0}, {1e300, 1e300}, {-1e300, -0.9e300}), Sign::Uncertain);
   EXPECT_EQ(orient3d({nan, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}), Sign::Uncertain);
