@@ -21,8 +21,7 @@ void EdgeQueue::sift_down(size_t i, QueueEntry e) {
     if (first >= n) break;
     size_t best = first;
     const size_t last = first + 4 < n ? first + 4 : n;
-    for (size_t c = first + 1; c < last; ++c)
-      if (pops_before(heap_[c], heap_[best])) best = c;
+    for (size_t c = first + 1; c < last; ++c) best = pops_before(heap_[c], heap_[best]) ? c : best;
     if (!pops_before(heap_[best], e)) break;
     place(i, heap_[best]);
     i = best;

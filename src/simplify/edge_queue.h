@@ -23,8 +23,9 @@ struct QueueEntry {
 };
 
 // a comes out before b: smaller cost, then smaller half-edge id (a strict total order per edge).
+// Without branches: which way it goes is data, and the heap asks it several times per level.
 inline bool pops_before(const QueueEntry& a, const QueueEntry& b) {
-  return a.cost != b.cost ? a.cost < b.cost : a.h < b.h;
+  return static_cast<int>(a.cost < b.cost) | (static_cast<int>(a.cost == b.cost) & static_cast<int>(a.h < b.h));
 }
 
 class EdgeQueue {

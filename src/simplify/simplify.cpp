@@ -37,6 +37,7 @@ class Simplifier {
       : options_(options), locked_(std::move(locked)), positions_(mesh.positions), conn_(build_connectivity(mesh.triangles, mesh.positions.size())),
         boxes_(mesh.triangles.size()), version_(conn_.twin.size(), 0), dirty_(conn_.twin.size(), 0),
         cost_(conn_.twin.size(), std::numeric_limits<double>::infinity()), queue_(conn_.twin.size()),
+        touched_(conn_.twin.size(), 0),
         attrs_(mesh, conn_, options) {
     // The queue is ordered by the bound at the paper's height (§5.2), which is cheap; the collapse
     // itself, when chosen, re-evaluates with the height that minimises the bound directly, which
@@ -82,6 +83,8 @@ class Simplifier {
   std::vector<double> cost_;       // last evaluated bound per half-edge (infinity: not collapsible)
   EdgeQueue queue_;                // one entry per edge: its latest (simplify/edge_queue.h)
   std::vector<uint32_t> affected_, ring_;
+  std::vector<uint32_t> touched_;  // per half-edge: the stamp_ of the last collapse that affected it
+  uint32_t stamp_ = 0;
   std::vector<QueueEntry> ahead_;       // reevaluate_ahead: dirty entries taken off the queue
   std::vector<uint32_t> ahead_edges_;   // their half-edges
   std::vector<double> batch_cost_;      // costs_of: the costs of the edges given
@@ -228,8 +231,16 @@ void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) 
   touch_around(a);
   for (uint32_t g : around) touch_around(conn_.target(g));
   if (conn_.is_border_vertex(a)) touch_around(conn_.origin(prev_he(around.back())));
-  std::sort(affected_.begin(), affected_.end());
-  affected_.erase(std::unique(affected_.begin(), affected_.end()), affected_.end());
+  // Each edge once, in first-seen order (the order does not matter: the queue's order is total
+  // and the evaluations all see the same mesh). Stamps instead of a sort: no branches to mispredict.
+  ++stamp_;
+  size_t n = 0;
+  for (uint32_t e : affected_) {
+    affected_[n] = e;
+    n += touched_[e] != stamp_;
+    touched_[e] = stamp_;
+  }
+  affected_.resize(n);
   immediate_.clear();
   for (uint32_t e : affected_) {
     if (options_.strategy == Strategy::Complete) {
