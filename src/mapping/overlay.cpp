@@ -172,10 +172,11 @@ void crossing_interval(Vec2 p0, Vec2 p1, Vec2 n0, Vec2 n1, double& lo, double& h
   lo = 0;
   hi = 1;
   if (std::fabs(den) <= eden) return;  // nearly parallel: the whole segment
-  if (den < 0) {
-    num = -num;
-    den = -den;
-  }
+  // den ≠ 0 here: make it positive by an exact multiplication (a sign-dependent branch was
+  // mispredicted about half the time).
+  const double sign = std::copysign(1.0, den);
+  num *= sign;
+  den *= sign;
   double dlo = den - eden, dhi = den + eden;
   double nlo = num - enum_, nhi = num + enum_;
   double s_lo = nlo >= 0 ? nlo / dhi : nlo / dlo;
@@ -230,18 +231,26 @@ int collect_old_edges(const EdgeNeighborhood& nb, OldEdge* edges) {
 // The spokes crossed when walking the wedges around g from wedge j0 in direction ccw / cw, up to
 // wedge j1 (end_wedge) or up to ring vertex i's spoke (end_wedge false, j1 = i), at most once
 // around. New triangle j is the wedge between spokes j and j + 1.
+//
+// The walk is a cyclic run of spokes, so it is built from two masks instead of stepped (the
+// step loop's exit was a mispredicted branch per walk). Counter-clockwise it leaves wedge w
+// through spoke w + 1: spokes j0 + 1 … j1 to end in wedge j1, j0 + 1 … i − 1 to stop at spoke i
+// (all but j0 when i = j0). Clockwise it leaves wedge w through spoke w: j1 + 1 … j0 either way.
+// (Checked equal to the step-by-step walk for every m ≤ 64, j0, j1 and both flags.)
 uint64_t walk_wedges(int j0, int j1, bool end_wedge, bool ccw, int m) {
-  uint64_t mask = 0;
-  int w = j0;
-  for (int steps = 0; steps < m; ++steps) {
-    if (end_wedge && w == j1) break;
-    const int next = next_in_ring(w, m);
-    const int spoke = ccw ? next : w;  // the spoke through which the walk leaves wedge w
-    if (!end_wedge && spoke == j1) break;     // reached the end vertex's own spoke
-    mask |= bit(spoke);
-    w = ccw ? next : prev_in_ring(w, m);
+  int lo, count;
+  if (ccw) {
+    lo = next_in_ring(j0, m);
+    count = j1 - j0 - (end_wedge ? 0 : 1);
+  } else {
+    lo = next_in_ring(j1, m);
+    count = j0 - j1;
   }
-  return mask;
+  if (count < 0) count += m;
+  // Bits lo … lo + count − 1, wrapping at m (count < m ≤ 64).
+  auto ones = [](int k) { return k >= 64 ? ~uint64_t{0} : (uint64_t{1} << k) - 1; };
+  const int first = std::min(count, m - lo);
+  return (ones(first) << lo) | ones(count - first);
 }
 
 // The spokes g – ring[j] that old edge e may cross. When g is free and its fan valid, the new
