@@ -335,8 +335,9 @@ SimplifyResult simplify(const Mesh& input, const SimplifyOptions& options) {
   const Renumbering order = spatial_order(mesh);
   SimplifyResult r;
   {
-    const Mesh local = renumbered(mesh, order);
-    Simplifier s(local, options, renumbered_flags(split.junction, order));
+    // The renumbered copy is a temporary: the simplifier keeps what it needs, and the copy is
+    // freed before the run (it would add 24 bytes per triangle to the peak).
+    Simplifier s(renumbered(mesh, order), options, renumbered_flags(split.junction, order));
     r = s.run();
   }
   restore_numbering(r.pm, order);
