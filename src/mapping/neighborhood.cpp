@@ -103,53 +103,64 @@ bool gather_neighborhood(const Connectivity& c, uint32_t h, EdgeNeighborhood& ou
   const size_t na = all.size();
   append_fan(c, out.b, t0, t1, all);
 
+  // Link edges of the surviving triangles. Written unconditionally and kept by advancing the
+  // count (no branch on which triangles die: their places in the walk are data).
   thread_local std::vector<LinkEdge> link;
   thread_local std::vector<int> link_of;  // per entry of `all`: its link edge, or −1 (it dies)
-  link.clear();
-  link_of.clear();
-  for (uint32_t g : all) {
-    const uint32_t t = tri_of(g);
-    if (t == t0 || t == t1) {
-      link_of.push_back(-1);
-      continue;
-    }
+  const size_t total = all.size();
+  link.resize(total);
+  link_of.resize(total);
+  size_t kept = 0;
+  int dying[3], dead = 0;  // the entries of t0 and t1 (a's walk has each once); [2]: scratch
+  for (size_t n = 0; n < total; ++n) {
+    const uint32_t g = all[n], t = tri_of(g);
+    const bool dies = (t == t0) | (t == t1);
     // g runs from the fan's centre to `from`; the triangle's third corner is `to`.
-    link_of.push_back(static_cast<int>(link.size()));
-    link.push_back({c.target(g), c.origin(prev_he(g)), t});
+    link[kept] = {c.target(g), c.origin(prev_he(g)), t};
+    link_of[n] = dies ? -1 : static_cast<int>(kept);
+    kept += !dies;
+    dying[dead < 2 ? dead : 2] = static_cast<int>(n);  // committed only if it dies
+    dead += dies;
   }
+  if (dead != (t1 == kNone ? 1 : 2)) return false;  // not a manifold fan around a
+  link.resize(kept);
   if (link.empty()) return false;
   if (!chain_link(link, c.is_border_vertex(out.a) || c.is_border_vertex(out.b), out)) return false;
   if (ring_repeats(c.vertex_he.size(), out.a, out.b, out.ring)) return false;
 
+  const int m = out.ring_size();
+  out.old_tris.resize(total);
+  out.old_tri_ids.resize(total);
+  static constexpr int kNext[3] = {1, 2, 0}, kPrev[3] = {2, 0, 1};
+  for (size_t n = 0; n < total; ++n) {
+    const uint32_t g = all[n];
+    // A surviving triangle (centre, from, to), the centre at corner g mod 3: from is at ring
+    // position pos and to follows it. (A dying one gets a placeholder here, fixed below.)
+    const int li = link_of[n];
+    const int pos = link[li < 0 ? 0 : li].pos, corner = static_cast<int>(g % 3);
+    std::array<int, 3>& lt = out.old_tris[n];
+    lt[corner] = n < na ? 0 : 1;
+    lt[kNext[corner]] = 2 + pos;
+    lt[kPrev[corner]] = 2 + (pos + 1 == m ? 0 : pos + 1);
+    out.old_tri_ids[n] = tri_of(g);
+  }
   auto local = [&out](uint32_t v) {
     if (v == out.a) return 0;
     if (v == out.b) return 1;
     return 2 + static_cast<int>(std::find(out.ring.begin(), out.ring.end(), v) - out.ring.begin());
   };
-  const int m = out.ring_size();
-  for (size_t n = 0; n < all.size(); ++n) {
-    const uint32_t g = all[n];
-    const int k = static_cast<int>(n);  // its index in old_tris
-    std::array<int, 3> lt;
-    if (link_of[n] < 0) {  // a dying triangle: a, b and a ring vertex
-      const uint32_t* v = &c.he_vertex[3 * tri_of(g)];
-      lt = {local(v[0]), local(v[1]), local(v[2])};
-      for (int x : lt)
-        if (x >= 2 + m) return false;  // a vertex outside the ring: not a disc
-    } else {
-      // A surviving triangle (centre, from, to), centre at corner g mod 3: from is at ring
-      // position pos and to follows it.
-      const int pos = link[link_of[n]].pos, corner = static_cast<int>(g % 3);
-      lt[corner] = n < na ? 0 : 1;
-      lt[corner == 2 ? 0 : corner + 1] = 2 + pos;
-      lt[corner == 0 ? 2 : corner - 1] = 2 + (pos + 1 == m ? 0 : pos + 1);
-    }
-    out.old_tris.push_back(lt);
-    out.old_tri_ids.push_back(tri_of(g));
-    // a's fan is a's walk; b's fan is the dying triangles (in a's walk) and b's walk, in order.
-    if (n < na) out.fan_a.push_back(k);
-    if (n >= na || link_of[n] < 0) out.fan_b.push_back(k);
+  for (int d = 0; d < dead; ++d) {  // the dying triangles: a, b and a ring vertex
+    const uint32_t* v = &c.he_vertex[3 * tri_of(all[dying[d]])];
+    std::array<int, 3>& lt = out.old_tris[dying[d]];
+    lt = {local(v[0]), local(v[1]), local(v[2])};
+    for (int x : lt)
+      if (x >= 2 + m) return false;  // a vertex outside the ring: not a disc
   }
+  // a's fan is a's walk; b's fan is the dying triangles (in a's walk, in order) and b's walk.
+  out.fan_a.resize(na);
+  for (size_t n = 0; n < na; ++n) out.fan_a[n] = static_cast<int>(n);
+  for (int d = 0; d < dead; ++d) out.fan_b.push_back(dying[d]);
+  for (size_t n = na; n < total; ++n) out.fan_b.push_back(static_cast<int>(n));
   return true;
 }
 
