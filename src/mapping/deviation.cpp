@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <emmintrin.h>  // SSE2: part of x86-64 itself
+
 #include "geom/lp.h"
 
 namespace boundlod {
@@ -76,15 +78,48 @@ double BoxConstraints::bound_at(Vec3 d, double t, double slack) const {
   return boxes_at(d, t, slack, scratch_);
 }
 
+namespace {
+
+// A box as three pairs of doubles, so that growing it is three SSE2 operations instead of six
+// scalar ones: (lo.x, lo.y) grows by min, (−lo.z, hi.x) and (hi.y, hi.z) by max (lo.z is kept
+// negated: min(a, b) = −max(−a, −b) exactly). Adding an offset is exact lane by lane, as in the
+// scalar code, so the boxes are the same numbers (up to the sign of a zero, which the bound's
+// absolute values do not see). A NaN now poisons the box, and so the bound, and the evaluation is
+// rejected (std::min and std::max would have dropped it).
+struct PairBox {
+  __m128d a, b, c;
+};
+
+PairBox pair_box(const Box& x) {
+  return {_mm_set_pd(x.lo.y, x.lo.x), _mm_set_pd(x.hi.x, -x.lo.z), _mm_set_pd(x.hi.z, x.hi.y)};
+}
+
+void grow(PairBox& acc, const PairBox& x) {
+  acc.a = _mm_min_pd(acc.a, x.a);
+  acc.b = _mm_max_pd(acc.b, x.b);
+  acc.c = _mm_max_pd(acc.c, x.c);
+}
+
+Box unpair(const PairBox& x) {
+  double a[2], b[2], c[2];
+  _mm_storeu_pd(a, x.a);
+  _mm_storeu_pd(b, x.b);
+  _mm_storeu_pd(c, x.c);
+  return {{a[0], a[1], -b[0]}, {b[1], c[0], c[1]}};
+}
+
+}  // namespace
+
 double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, const std::vector<Box>& old_boxes,
                        int new_count, double slack, std::vector<Box>& new_boxes) {
-  // BoxConstraints::build + boxes_at in one pass, for a single height. Written out per
-  // component: this runs once per evaluation, over every cell point (§7.1's hot path).
-  new_boxes.assign(new_count, Box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
-  Box* out = new_boxes.data();
+  // BoxConstraints::build + boxes_at in one pass, for a single height (the tests compare the two).
+  // This runs once per evaluation over every cell point: §7.1's hot path.
+  PairBox acc[64];  // at most 64 new triangles (the masks are 64 bits)
+  const PairBox empty = pair_box({{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
+  for (int j = 0; j < new_count; ++j) acc[j] = empty;
   const Box* old = old_boxes.data();
   uint64_t union_mask = 0;  // the old triangles of the union below (both ends of a crossing share it)
-  Box u;
+  PairBox u = empty;
   for (const CellPoint& p : points) {
     if (!p.old_mask) return HUGE_VAL;  // a cell point always touches an old triangle: doubt, reject
     // The union of the old boxes here, moved by −D (rounding is monotone, so moving the union
@@ -92,23 +127,17 @@ double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, c
     if (p.old_mask != union_mask) {
       union_mask = p.old_mask;
       uint64_t om = union_mask;
-      u = old[__builtin_ctzll(om)];
-      for (om &= om - 1; om; om &= om - 1) {
-        const Box& o = old[__builtin_ctzll(om)];
-        u.lo.x = std::min(u.lo.x, o.lo.x), u.lo.y = std::min(u.lo.y, o.lo.y), u.lo.z = std::min(u.lo.z, o.lo.z);
-        u.hi.x = std::max(u.hi.x, o.hi.x), u.hi.y = std::max(u.hi.y, o.hi.y), u.hi.z = std::max(u.hi.z, o.hi.z);
-      }
+      u = pair_box(old[__builtin_ctzll(om)]);
+      for (om &= om - 1; om; om &= om - 1) grow(u, pair_box(old[__builtin_ctzll(om)]));
     }
-    double lx = u.lo.x, ly = u.lo.y, lz = u.lo.z, hx = u.hi.x, hy = u.hi.y, hz = u.hi.z;
     const double st = p.slope * t;
     const double ox = -(p.base.x + st * d.x), oy = -(p.base.y + st * d.y), oz = -(p.base.z + st * d.z);
-    lx += ox, ly += oy, lz += oz, hx += ox, hy += oy, hz += oz;
-    for (uint64_t nm = p.new_mask; nm; nm &= nm - 1) {
-      Box& b = out[__builtin_ctzll(nm)];
-      b.lo.x = std::min(b.lo.x, lx), b.lo.y = std::min(b.lo.y, ly), b.lo.z = std::min(b.lo.z, lz);
-      b.hi.x = std::max(b.hi.x, hx), b.hi.y = std::max(b.hi.y, hy), b.hi.z = std::max(b.hi.z, hz);
-    }
+    const PairBox moved{_mm_add_pd(u.a, _mm_set_pd(oy, ox)), _mm_add_pd(u.b, _mm_set_pd(ox, -oz)),
+                        _mm_add_pd(u.c, _mm_set_pd(oz, oy))};
+    for (uint64_t nm = p.new_mask; nm; nm &= nm - 1) grow(acc[__builtin_ctzll(nm)], moved);
   }
+  new_boxes.resize(new_count);
+  for (int j = 0; j < new_count; ++j) new_boxes[j] = unpair(acc[j]);
   return grow_by_slack(new_boxes, slack);
 }
 
