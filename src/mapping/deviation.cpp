@@ -62,22 +62,6 @@ double grow_by_slack(std::vector<Box>& new_boxes, double slack) {
 
 }  // namespace
 
-double BoxConstraints::boxes_at(Vec3 d, double t, double slack, std::vector<Box>& new_boxes) const {
-  new_boxes.assign(new_count_, Box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
-  for (const Entry& e : entries_) {
-    // The old surface is at the new one plus (O − N) = −D: the new box must hold the old box
-    // moved by −D (eq. 9).
-    const Vec3 offset = -(e.base + (e.slope * t) * d);
-    grow_to_contain(new_boxes[e.new_tri], e.old_union, offset);
-  }
-  return grow_by_slack(new_boxes, slack);
-}
-
-double BoxConstraints::bound_at(Vec3 d, double t, double slack) const {
-  scratch_.resize(new_count_);
-  return boxes_at(d, t, slack, scratch_);
-}
-
 namespace {
 
 // A box as three pairs of doubles, so that growing it is three SSE2 operations instead of six
@@ -110,11 +94,42 @@ Box unpair(const PairBox& x) {
 
 }  // namespace
 
+double BoxConstraints::boxes_at(Vec3 d, double t, double slack, std::vector<Box>& new_boxes) const {
+  new_boxes.assign(new_count_, Box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
+  for (const Entry& e : entries_) {
+    // The old surface is at the new one plus (O − N) = −D: the new box must hold the old box
+    // moved by −D (eq. 9).
+    const Vec3 offset = -(e.base + (e.slope * t) * d);
+    grow_to_contain(new_boxes[e.new_tri], e.old_union, offset);
+  }
+  return grow_by_slack(new_boxes, slack);
+}
+
+// boxes_at's bound, on SSE2 pairs (the height search calls it some twenty times per collapse;
+// boxes_at stays the plain version the tests compare against).
+double BoxConstraints::bound_at(Vec3 d, double t, double slack) const {
+  if (new_count_ > 64) return HUGE_VAL;
+  PairBox acc[64];
+  const PairBox empty = pair_box({{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
+  for (int j = 0; j < new_count_; ++j) acc[j] = empty;
+  for (const Entry& e : entries_) {
+    const double st = e.slope * t;
+    const double ox = -(e.base.x + st * d.x), oy = -(e.base.y + st * d.y), oz = -(e.base.z + st * d.z);
+    const PairBox u = pair_box(e.old_union);
+    grow(acc[e.new_tri], {_mm_add_pd(u.a, _mm_set_pd(oy, ox)), _mm_add_pd(u.b, _mm_set_pd(ox, -oz)),
+                          _mm_add_pd(u.c, _mm_set_pd(oz, oy))});
+  }
+  scratch_.resize(new_count_);
+  for (int j = 0; j < new_count_; ++j) scratch_[j] = unpair(acc[j]);
+  return grow_by_slack(scratch_, slack);
+}
+
 double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, const std::vector<Box>& old_boxes,
                        int new_count, double slack, std::vector<Box>& new_boxes) {
   // BoxConstraints::build + boxes_at in one pass, for a single height (the tests compare the two).
   // This runs once per evaluation over every cell point: §7.1's hot path.
-  PairBox acc[64];  // at most 64 new triangles (the masks are 64 bits)
+  if (new_count > 64) return HUGE_VAL;  // the masks are 64 bits: never more new triangles
+  PairBox acc[64];
   const PairBox empty = pair_box({{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
   for (int j = 0; j < new_count; ++j) acc[j] = empty;
   const Box* old = old_boxes.data();

@@ -1,5 +1,6 @@
-// The two implementations of eq. 9's box propagation agree: propagate_boxes (one pass, SSE2
-// pairs, the evaluator's) and BoxConstraints::boxes_at (plain scalar loops, the height search's).
+// The implementations of eq. 9's box propagation agree: propagate_boxes (one pass, SSE2 pairs,
+// the evaluator's), BoxConstraints::bound_at (SSE2 pairs, the height search's) and
+// BoxConstraints::boxes_at (plain scalar loops, the reference).
 // Random cell points, masks, old boxes and heights; the boxes must be equal number for number.
 #include <gtest/gtest.h>
 
@@ -43,6 +44,7 @@ TEST(Boxes, PropagateBoxesEqualsTheScalarBoxConstraintsOnRandomCases) {
     const double plain_bound = c.boxes_at(d, t, slack, plain);
     ASSERT_EQ(fast.size(), plain.size());
     ASSERT_EQ(fast_bound, plain_bound) << "round " << round;
+    ASSERT_EQ(c.bound_at(d, t, slack), plain_bound) << "round " << round;  // the height search's
     for (size_t j = 0; j < fast.size(); ++j)
       for (int i = 0; i < 3; ++i) {
         ASSERT_EQ(fast[j].lo[i], plain[j].lo[i]) << "round " << round << ", box " << j;
