@@ -172,8 +172,8 @@ void crossing_interval(Vec2 p0, Vec2 p1, Vec2 n0, Vec2 n1, double& lo, double& h
   lo = 0;
   hi = 1;
   if (std::fabs(den) <= eden) return;  // nearly parallel: the whole segment
-  // den ≠ 0 here: make it positive by an exact multiplication (a sign-dependent branch was
-  // mispredicted about half the time).
+  // den ≠ 0 here: make it positive by an exact multiplication (a branch on its sign was often
+  // mispredicted).
   const double sign = std::copysign(1.0, den);
   num *= sign;
   den *= sign;
@@ -236,7 +236,8 @@ int collect_old_edges(const EdgeNeighborhood& nb, OldEdge* edges) {
 // step loop's exit was a mispredicted branch per walk). Counter-clockwise it leaves wedge w
 // through spoke w + 1: spokes j0 + 1 … j1 to end in wedge j1, j0 + 1 … i − 1 to stop at spoke i
 // (all but j0 when i = j0). Clockwise it leaves wedge w through spoke w: j1 + 1 … j0 either way.
-// (Checked equal to the step-by-step walk for every m ≤ 64, j0, j1 and both flags.)
+// (When written, it was compared with the stepped walk for every m ≤ 64, j0, j1 and both flags:
+// no difference. Evaluate.AngularSweepFindsEveryCrossingThatExhaustiveSearchFinds checks its use.)
 uint64_t walk_wedges(int j0, int j1, bool end_wedge, bool ccw, int m) {
   int lo, count;
   if (ccw) {
