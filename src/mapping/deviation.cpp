@@ -1,5 +1,6 @@
 #include "mapping/deviation.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <emmintrin.h>  // SSE2: part of x86-64 itself
@@ -31,13 +32,18 @@ double incremental_deviation(const std::vector<CellPoint>& points, Vec3 d, doubl
   return worst;
 }
 
+namespace {
+// No box yet: every min side at +1e300, every max side at −1e300 (the first point sets them).
+const Box kNoBox{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
+}  // namespace
+
 void BoxConstraints::build(const std::vector<CellPoint>& points, const std::vector<Box>& old_boxes, int new_count) {
   new_count_ = new_count;
   entries_.clear();
   for (const CellPoint& p : points) {
     // The old boxes touching this point only matter through their union: one entry per new
     // triangle holds it, since every old box moves by the same −D there.
-    Box u{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
+    Box u = kNoBox;
     for (uint64_t om = p.old_mask; om; om &= om - 1) {
       const Box& o = old_boxes[__builtin_ctzll(om)];
       for (int i = 0; i < 3; ++i) u.lo[i] = std::min(u.lo[i], o.lo[i]), u.hi[i] = std::max(u.hi[i], o.hi[i]);
@@ -84,6 +90,15 @@ void grow(PairBox& acc, const PairBox& x) {
   acc.c = _mm_max_pd(acc.c, x.c);
 }
 
+PairBox empty_pair_box() { return pair_box(kNoBox); }
+
+// u moved by −D, D = base + (slope·t)·d (eq. 9: the old surface is at the new one plus −D).
+PairBox moved_by_minus_d(const PairBox& u, Vec3 base, double slope, double t, Vec3 d) {
+  const double st = slope * t;
+  const double ox = -(base.x + st * d.x), oy = -(base.y + st * d.y), oz = -(base.z + st * d.z);
+  return {_mm_add_pd(u.a, _mm_set_pd(oy, ox)), _mm_add_pd(u.b, _mm_set_pd(ox, -oz)), _mm_add_pd(u.c, _mm_set_pd(oz, oy))};
+}
+
 Box unpair(const PairBox& x) {
   double a[2], b[2], c[2];
   _mm_storeu_pd(a, x.a);
@@ -95,7 +110,7 @@ Box unpair(const PairBox& x) {
 }  // namespace
 
 double BoxConstraints::boxes_at(Vec3 d, double t, double slack, std::vector<Box>& new_boxes) const {
-  new_boxes.assign(new_count_, Box{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
+  new_boxes.assign(new_count_, kNoBox);
   for (const Entry& e : entries_) {
     // The old surface is at the new one plus (O − N) = −D: the new box must hold the old box
     // moved by −D (eq. 9).
@@ -110,15 +125,9 @@ double BoxConstraints::boxes_at(Vec3 d, double t, double slack, std::vector<Box>
 double BoxConstraints::bound_at(Vec3 d, double t, double slack) const {
   if (new_count_ > 64) return HUGE_VAL;
   PairBox acc[64];
-  const PairBox empty = pair_box({{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
-  for (int j = 0; j < new_count_; ++j) acc[j] = empty;
-  for (const Entry& e : entries_) {
-    const double st = e.slope * t;
-    const double ox = -(e.base.x + st * d.x), oy = -(e.base.y + st * d.y), oz = -(e.base.z + st * d.z);
-    const PairBox u = pair_box(e.old_union);
-    grow(acc[e.new_tri], {_mm_add_pd(u.a, _mm_set_pd(oy, ox)), _mm_add_pd(u.b, _mm_set_pd(ox, -oz)),
-                          _mm_add_pd(u.c, _mm_set_pd(oz, oy))});
-  }
+  std::fill_n(acc, new_count_, empty_pair_box());
+  for (const Entry& e : entries_)
+    grow(acc[e.new_tri], moved_by_minus_d(pair_box(e.old_union), e.base, e.slope, t, d));
   scratch_.resize(new_count_);
   for (int j = 0; j < new_count_; ++j) scratch_[j] = unpair(acc[j]);
   return grow_by_slack(scratch_, slack);
@@ -130,11 +139,10 @@ double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, c
   // This runs once per evaluation over every cell point: §7.1's hot path.
   if (new_count > 64) return HUGE_VAL;  // the masks are 64 bits: never more new triangles
   PairBox acc[64];
-  const PairBox empty = pair_box({{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}});
-  for (int j = 0; j < new_count; ++j) acc[j] = empty;
+  std::fill_n(acc, new_count, empty_pair_box());
   const Box* old = old_boxes.data();
   uint64_t union_mask = 0;  // the old triangles of the union below (both ends of a crossing share it)
-  PairBox u = empty;
+  PairBox u = empty_pair_box();
   for (const CellPoint& p : points) {
     if (!p.old_mask) return HUGE_VAL;  // a cell point always touches an old triangle: doubt, reject
     // The union of the old boxes here, moved by −D (rounding is monotone, so moving the union
@@ -145,10 +153,7 @@ double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, c
       u = pair_box(old[__builtin_ctzll(om)]);
       for (om &= om - 1; om; om &= om - 1) grow(u, pair_box(old[__builtin_ctzll(om)]));
     }
-    const double st = p.slope * t;
-    const double ox = -(p.base.x + st * d.x), oy = -(p.base.y + st * d.y), oz = -(p.base.z + st * d.z);
-    const PairBox moved{_mm_add_pd(u.a, _mm_set_pd(oy, ox)), _mm_add_pd(u.b, _mm_set_pd(ox, -oz)),
-                        _mm_add_pd(u.c, _mm_set_pd(oz, oy))};
+    const PairBox moved = moved_by_minus_d(u, p.base, p.slope, t, d);
     for (uint64_t nm = p.new_mask; nm; nm &= nm - 1) grow(acc[__builtin_ctzll(nm)], moved);
   }
   new_boxes.resize(new_count);
