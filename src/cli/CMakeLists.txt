@@ -9,6 +9,7 @@ target_sources(boundlod_cli PRIVATE
   cmd_pm.cpp
   cmd_extract.cpp
   cmd_view.cpp
+  surface_input.cpp
   static_server.cpp
   progress.cpp
   threads.cpp

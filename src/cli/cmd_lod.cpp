@@ -20,6 +20,7 @@
 #include "cli/commands.h"
 #include "cli/error_option.h"
 #include "cli/progress.h"
+#include "cli/surface_input.h"
 #include "cli/threads.h"
 #include "io/blpm.h"
 
@@ -133,7 +134,7 @@ void run(const LodArgs& args) {
   const std::vector<ErrorSpec> errors = args.errors.empty() ? std::vector<ErrorSpec>{} : parse_errors(args.errors);
   const Verbosity verbosity = args.quiet ? Verbosity::Quiet : args.verbose ? Verbosity::Verbose : Verbosity::Normal;
 
-  Scene scene = read_scene(args.input);
+  Scene scene = read_surface(args.input);
   LodScene out;
   out.materials = scene.materials;
   out.texture_dir = std::filesystem::path(args.input).parent_path();

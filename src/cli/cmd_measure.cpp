@@ -8,6 +8,7 @@
 #include "boundlod/io.h"
 #include "boundlod/measure.h"
 #include "cli/commands.h"
+#include "cli/surface_input.h"
 #include "cli/threads.h"
 
 namespace boundlod::cli {
@@ -29,8 +30,8 @@ void add_measure_command(CLI::App& app, Context& ctx) {
   add_threads_option(cmd, threads);
   cmd->callback([&ctx] {
     const ThreadLimit limit(threads);
-    Mesh a = merge_parts(read_scene(file_a));
-    Mesh b = merge_parts(read_scene(file_b));
+    Mesh a = merge_parts(read_surface(file_a));
+    Mesh b = merge_parts(read_surface(file_b));
     HausdorffResult r = measure_hausdorff(a, b, {.sampling = {.samples = samples, .seed = seed}});
     const double relative = r.bbox_diagonal > 0 ? r.hausdorff / r.bbox_diagonal : 0;
     if (json) {

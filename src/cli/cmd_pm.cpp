@@ -13,6 +13,7 @@
 #include "boundlod/simplify.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "cli/surface_input.h"
 #include "cli/threads.h"
 
 namespace boundlod::cli {
@@ -28,7 +29,7 @@ struct PmArgs {
 
 void run(const PmArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
-  Scene scene = read_scene(args.input);
+  Scene scene = read_surface(args.input);
   PmFile file;
   file.parts.resize(scene.parts.size());
   Progress bar("pm: simplify", scene.parts.size(), args.quiet ? Verbosity::Quiet : Verbosity::Normal);

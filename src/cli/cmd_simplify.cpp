@@ -14,6 +14,7 @@
 #include "boundlod/stats.h"
 #include "cli/commands.h"
 #include "cli/error_option.h"
+#include "cli/surface_input.h"
 #include "cli/threads.h"
 
 namespace boundlod::cli {
@@ -30,7 +31,7 @@ struct SimplifyArgs {
 };
 
 void run(const SimplifyArgs& args) {
-  Scene scene = read_scene(args.input);
+  Scene scene = read_surface(args.input);
   if (args.weld_parts) scene = weld_touching_parts(scene);
   const Mesh all = merge_parts(scene);
   const auto input_triangles = static_cast<uint32_t>(all.triangles.size());

@@ -98,6 +98,24 @@ TEST(CliInfo, MissingFileIsAnInputError) {
   EXPECT_NE(r.out.find("nope.obj"), std::string::npos) << r.out;
 }
 
+// Points and a line but no face: there is no surface, so every command that needs one refuses the
+// file by name with exit code 1 and writes nothing; `info` still describes it.
+TEST(CliInput, FileWithoutTrianglesIsRefusedByEverySurfaceCommand) {
+  auto dir = test::temp_dir();
+  const std::string in = (dir / "points.obj").string();
+  std::ofstream(in) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n";
+  const std::string out = (dir / "out").string();
+  for (const std::string& cmd : {"simplify \"" + in + "\" -o \"" + out + ".obj\" --ratio 0.5",
+                                "lod \"" + in + "\" -o \"" + out + ".glb\"", "pm \"" + in + "\" -o \"" + out + ".blpm\"",
+                                "measure \"" + in + "\" \"" + in + "\""}) {
+    CliRun r = run_cli(dir, cmd);
+    EXPECT_EQ(r.exit_code, 1) << cmd << "\n" << r.out;
+    EXPECT_NE(r.out.find("points.obj: no triangles"), std::string::npos) << cmd << "\n" << r.out;
+  }
+  for (const char* ext : {".obj", ".glb", ".blpm"}) EXPECT_FALSE(std::filesystem::exists(out + ext)) << ext;
+  EXPECT_EQ(run_cli(dir, "info \"" + in + "\"").exit_code, 0);
+}
+
 TEST(CliInfo, BunnyMatchesTheModelsReadme) {
   BOUNDLOD_REQUIRE_MODEL(bunny, "stanford-bunny.obj");
   auto dir = test::temp_dir();
