@@ -133,7 +133,8 @@ bool link_condition(const Connectivity& c, uint32_t h) {
   // Edges of the links: for an interior edge, both ends of valence 3 means a tetrahedron; for a
   // border edge, a triangle whose three edges are all border is an isolated triangle.
   if (!border_edge) {
-    if (!a_border && !b_border && valence(c, a) == 3 && valence(c, b) == 3) return false;
+    // (Interior ends: the neighbour lists are the valences.)
+    if (!a_border && !b_border && na.size() == 3 && nb.size() == 3) return false;
   } else {
     if (c.twin[next_he(h)] == kNone && c.twin[prev_he(h)] == kNone) return false;
   }
