@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <numeric>
-#include <unordered_map>
 #include <vector>
 
 namespace boundlod {
@@ -25,10 +24,15 @@ void reverse(Mesh& m, uint32_t t) {
   if (m.has_colors()) std::swap(m.color_triangles[t][1], m.color_triangles[t][2]);
 }
 
+// Exact duplicates by sorting the triangles' vertex sets (then their index): in each run of equal
+// sets the first triangle stays. Sorting instead of a hash map of vectors: no allocation per
+// triangle (the map was a few per cent of a whole simplification of the bunny).
 void drop_bad_triangles(Mesh& m, SplitStats& stats) {
-  std::unordered_map<uint64_t, std::vector<uint32_t>> by_hash;
-  std::vector<uint8_t> keep(m.triangles.size(), 1);
-  for (uint32_t t = 0; t < m.triangles.size(); ++t) {
+  const auto n = static_cast<uint32_t>(m.triangles.size());
+  std::vector<uint8_t> keep(n, 1);
+  std::vector<std::pair<Tri, uint32_t>> sets;
+  sets.reserve(n);
+  for (uint32_t t = 0; t < n; ++t) {
     Tri s = m.triangles[t];
     if (s[0] == s[1] || s[1] == s[2] || s[0] == s[2]) {
       keep[t] = 0;
@@ -36,21 +40,11 @@ void drop_bad_triangles(Mesh& m, SplitStats& stats) {
       continue;
     }
     std::sort(s.begin(), s.end());
-    uint64_t h = (static_cast<uint64_t>(s[0]) * 0x9e3779b97f4a7c15ull) ^ (static_cast<uint64_t>(s[1]) << 21) ^ s[2];
-    auto& bucket = by_hash[h];
-    bool dup = false;
-    for (uint32_t o : bucket) {
-      Tri so = m.triangles[o];
-      std::sort(so.begin(), so.end());
-      dup |= so == s;
-    }
-    if (dup) {
-      keep[t] = 0;
-      ++stats.dropped_duplicate;
-    } else {
-      bucket.push_back(t);
-    }
+    sets.push_back({s, t});
   }
+  std::sort(sets.begin(), sets.end());
+  for (size_t i = 1; i < sets.size(); ++i)
+    if (sets[i].first == sets[i - 1].first) keep[sets[i].second] = 0, ++stats.dropped_duplicate;
   auto compact = [&keep](std::vector<Tri>& v) {
     if (v.empty()) return;
     size_t w = 0;
@@ -64,13 +58,34 @@ void drop_bad_triangles(Mesh& m, SplitStats& stats) {
   compact(m.color_triangles);
 }
 
-std::unordered_map<uint64_t, std::vector<EdgeUse>> edge_uses(const Mesh& m) {
-  std::unordered_map<uint64_t, std::vector<EdgeUse>> uses;
-  uses.reserve(m.triangles.size() * 2);
-  for (uint32_t t = 0; t < m.triangles.size(); ++t)
-    for (uint8_t k = 0; k < 3; ++k)
-      uses[undirected_key(m.triangles[t][k], m.triangles[t][(k + 1) % 3])].push_back({t, k});
-  return uses;
+// Every use of every undirected edge, grouped by edge and, within an edge, in triangle order.
+struct EdgeTable {
+  std::vector<EdgeUse> uses;
+  std::vector<uint32_t> start;  // group g is uses[start[g], start[g + 1])
+  std::vector<uint32_t> group;  // per corner 3·t + k: the group of the edge from corner k to k + 1
+  size_t size(uint32_t g) const { return start[g + 1] - start[g]; }
+  const EdgeUse* begin(uint32_t g) const { return uses.data() + start[g]; }
+};
+
+EdgeTable edge_table(const Mesh& m) {
+  const auto nc = static_cast<uint32_t>(3 * m.triangles.size());
+  std::vector<std::pair<uint64_t, uint32_t>> keyed(nc);
+  for (uint32_t c = 0; c < nc; ++c) {
+    const Tri& t = m.triangles[c / 3];
+    keyed[c] = {undirected_key(t[c % 3], t[(c % 3 + 1) % 3]), c};
+  }
+  std::sort(keyed.begin(), keyed.end());  // by edge, then by corner
+  EdgeTable e;
+  e.uses.resize(nc);
+  e.group.resize(nc);
+  for (uint32_t i = 0; i < nc; ++i) {
+    if (i == 0 || keyed[i].first != keyed[i - 1].first) e.start.push_back(i);
+    const uint32_t c = keyed[i].second;
+    e.uses[i] = {c / 3, static_cast<uint8_t>(c % 3)};
+    e.group[c] = static_cast<uint32_t>(e.start.size() - 1);
+  }
+  e.start.push_back(nc);
+  return e;
 }
 
 // Direction of the edge in a use: +1 if it runs low→high vertex id.
@@ -80,10 +95,11 @@ int direction(const Mesh& m, EdgeUse u) {
 
 // Breadth-first orientation across two-triangle edges: a neighbour traversing the shared edge in
 // the same direction is flipped, unless it was already fixed (then the piece is non-orientable
-// there, and the edge will be cut).
-void orient_consistently(Mesh& m, const std::unordered_map<uint64_t, std::vector<EdgeUse>>& uses, SplitStats& stats) {
+// there, and the edge will be cut). `edges` is of the mesh before any flip: a flipped triangle
+// (corners 1 and 2 swapped, once at most) has its old edge 2 − k as its edge k.
+void orient_consistently(Mesh& m, const EdgeTable& edges, SplitStats& stats) {
   const auto n = static_cast<uint32_t>(m.triangles.size());
-  std::vector<uint8_t> fixed(n, 0);
+  std::vector<uint8_t> fixed(n, 0), reversed(n, 0);
   std::vector<uint32_t> queue;
   for (uint32_t seed = 0; seed < n; ++seed) {
     if (fixed[seed]) continue;
@@ -93,8 +109,9 @@ void orient_consistently(Mesh& m, const std::unordered_map<uint64_t, std::vector
       uint32_t t = queue.back();
       queue.pop_back();
       for (int k = 0; k < 3; ++k) {
-        const auto& list = uses.at(undirected_key(m.triangles[t][k], m.triangles[t][(k + 1) % 3]));
-        if (list.size() != 2) continue;
+        const uint32_t g = edges.group[3 * t + (reversed[t] ? 2 - k : k)];
+        if (edges.size(g) != 2) continue;
+        const EdgeUse* list = edges.begin(g);
         const EdgeUse other = list[0].tri == t ? list[1] : list[0];
         if (fixed[other.tri]) continue;
         // Re-read the corner of the edge in `other`: reversing triangles moves corners.
@@ -103,6 +120,7 @@ void orient_consistently(Mesh& m, const std::unordered_map<uint64_t, std::vector
         bool same = (o[0] == a && o[1] == b) || (o[1] == a && o[2] == b) || (o[2] == a && o[0] == b);
         if (same) {
           reverse(m, other.tri);
+          reversed[other.tri] = 1;
           ++stats.flipped;
         }
         fixed[other.tri] = 1;
@@ -122,15 +140,17 @@ uint32_t find(std::vector<uint32_t>& parent, uint32_t x) {
 SplitStats make_manifold(Mesh& m) {
   SplitStats stats;
   drop_bad_triangles(m, stats);
-  orient_consistently(m, edge_uses(m), stats);
-  const auto uses = edge_uses(m);  // corners moved by the flips
+  orient_consistently(m, edge_table(m), stats);
+  const EdgeTable edges = edge_table(m);  // corners moved by the flips
   // Union the corners of a vertex across every joinable edge (two uses, opposite directions).
+  // The classes do not depend on the order of the unions.
   const auto nc = static_cast<uint32_t>(m.triangles.size() * 3);
   std::vector<uint32_t> parent(nc);
   std::iota(parent.begin(), parent.end(), 0u);
-  for (const auto& [key, list] : uses) {
-    if (list.size() == 1) continue;  // an ordinary border edge
-    if (list.size() != 2 || direction(m, list[0]) == direction(m, list[1])) {
+  for (uint32_t g = 0; g + 1 < edges.start.size(); ++g) {
+    const EdgeUse* list = edges.begin(g);
+    if (edges.size(g) == 1) continue;  // an ordinary border edge
+    if (edges.size(g) != 2 || direction(m, list[0]) == direction(m, list[1])) {
       ++stats.cut_edges;
       continue;
     }
