@@ -298,7 +298,10 @@ uint64_t spokes_to_test(const OverlayInput& in, const OldEdge& e, const uint64_t
   walked = mask;
   auto one = [](uint64_t w) { return w != 0 && (w & (w - 1)) == 0; };
   certain = one(wedges[e.x0]) && (e.x1 >= 2 || one(wedges[e.x1]));
-  return mask | bounds;
+  // Certain: the walk is exact (a segment sweeps less than π around g, so it leaves its end's
+  // wedge through one bounding spoke only, the walked one), and the bounding spokes would only
+  // be tested to be found apart.
+  return certain ? mask : mask | bounds;
 }
 
 // end_spokes[v][j] = orient2d(p, ring[j], q_v) for v = a, b (from add_old_vertex; an edge at a
