@@ -94,15 +94,6 @@ Vec3 old_surface(const OverlayInput& in, int k, Vec2 x) {
   return w[0] * in.local_pos[t[0]] + w[1] * in.local_pos[t[1]] + w[2] * in.local_pos[t[2]];
 }
 
-// Conservative point-in-triangle: false only when x is certainly outside. All three signs are
-// computed and combined without short-circuit branches, which were mispredicted more often than
-// not (callgrind's branch simulation, session 6).
-bool may_contain(Vec2 a, Vec2 b, Vec2 c, Vec2 x) {
-  return static_cast<int>(geom::orient2d(a, b, x) != Sign::Negative) &
-         static_cast<int>(geom::orient2d(b, c, x) != Sign::Negative) &
-         static_cast<int>(geom::orient2d(c, a, x) != Sign::Negative);
-}
-
 // An old vertex (a or b) lies in some new triangle(s): the new surface there vs. the vertex itself.
 // Returns the new triangles that may contain it (0: none, certainly outside all).
 // `spoke[i]` receives orient2d(p, ring[i], x), which the crossings reuse.
@@ -110,9 +101,9 @@ uint64_t add_old_vertex(const OverlayInput& in, const NewFan& fan, int local, ui
                         std::vector<CellPoint>& out) {
   const int n = in.nb->new_count(), m = in.nb->ring_size();
   const Vec2 x = in.local_q[local];
-  // may_contain(p, ring[j], ring[j+1], x) for every j, with each spoke's sign computed once:
-  // orient2d(ring[j+1], p, x) is exactly −orient2d(p, ring[j+1], x) (the same two products,
-  // swapped), so the sign of spoke j + 1 decides both triangles on either side of it.
+  // Whether new triangle (p, ring[j], ring[j+1]) may hold x, for every j, with each spoke's sign
+  // computed once: orient2d(ring[j+1], p, x) is exactly −orient2d(p, ring[j+1], x) (the same two
+  // products, swapped), so the sign of spoke j + 1 decides both triangles on either side of it.
   for (int i = 0; i < m; ++i) spoke[i] = geom::orient2d(in.p, in.local_q[2 + i], x);
   uint64_t found = 0;
   for (int j = 0; j < n; ++j) {
@@ -131,20 +122,27 @@ uint64_t add_old_vertex(const OverlayInput& in, const NewFan& fan, int local, ui
   return found;
 }
 
-// g lies in some old triangle(s).
+// g lies in some old triangle(s). The old triangles tile the polygon without overlapping (the
+// old projection was checked, §4.3), so once one certainly holds g strictly inside, no other
+// can hold it at all: the search stops there.
 bool add_generated_vertex(const OverlayInput& in, std::vector<CellPoint>& out) {
   const int n = in.nb->new_count();
   const uint64_t all_new = n == 64 ? ~uint64_t{0} : bit(n) - 1;
   bool found = false;
   for (int k = 0; k < static_cast<int>(in.nb->old_tris.size()); ++k) {
     const auto& t = in.nb->old_tris[k];
-    if (!may_contain(in.local_q[t[0]], in.local_q[t[1]], in.local_q[t[2]], in.p)) continue;
+    const Vec2 q0 = in.local_q[t[0]], q1 = in.local_q[t[1]], q2 = in.local_q[t[2]];
+    const Sign s0 = geom::orient2d(q0, q1, in.p), s1 = geom::orient2d(q1, q2, in.p), s2 = geom::orient2d(q2, q0, in.p);
+    if ((static_cast<int>(s0 == Sign::Negative) | static_cast<int>(s1 == Sign::Negative) |
+         static_cast<int>(s2 == Sign::Negative)) != 0)
+      continue;  // certainly outside
     // Barycentric coordinates in a projected needle would amplify rounding past the slack
     // (not when g sits on one of its vertices: the weights are then exactly 1, 0, 0).
     const bool at_vertex = in.fixed >= 0 && (t[0] == in.fixed || t[1] == in.fixed || t[2] == in.fixed);
     if (!at_vertex && smallest_angle_sine(in.local_q[t[0]], in.local_q[t[1]], in.local_q[t[2]]) < kMinProjectedSine) return false;
     out.push_back({in.p, lift(*in.frame, in.p, 0) - old_surface(in, k, in.p), 1.0, bit(k), all_new, true});
     found = true;
+    if (s0 == Sign::Positive && s1 == Sign::Positive && s2 == Sign::Positive) break;
   }
   return found;
 }
