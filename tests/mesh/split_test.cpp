@@ -95,25 +95,28 @@ SplitStats reference_make_manifold(Mesh& m) {
   stats.origin.resize(m.positions.size());
   std::iota(stats.origin.begin(), stats.origin.end(), 0u);
   stats.junction.assign(m.positions.size(), 0);
-  std::map<uint32_t, uint32_t> class_vertex;
-  std::set<uint32_t> taken;
-  for (uint32_t c = 0; c < 3 * n; ++c) {
-    uint32_t& v = m.triangles[c / 3][c % 3];
-    const uint32_t r = root(c);
-    if (!class_vertex.count(r)) {
-      if (taken.insert(v).second) {
-        class_vertex[r] = v;
-      } else {
-        class_vertex[r] = static_cast<uint32_t>(m.positions.size());
-        m.positions.push_back(m.positions[v]);
-        stats.origin.push_back(v);
-        stats.junction.push_back(1);
-        stats.junction[v] = 1;
-        ++stats.split_vertices;
-      }
+  // The classes in the order of their first corner; the first class of each vertex keeps its id,
+  // every later one gets a new copy of it.
+  std::vector<uint32_t> classes;
+  std::map<uint32_t, uint32_t> first_corner;
+  for (uint32_t c = 0; c < 3 * n; ++c)
+    if (first_corner.emplace(root(c), c).second) classes.push_back(root(c));
+  std::map<uint32_t, uint32_t> id;
+  std::set<uint32_t> used;
+  for (uint32_t r : classes) {
+    const uint32_t v = vertex(first_corner[r]);
+    if (used.insert(v).second) {
+      id[r] = v;
+      continue;
     }
-    v = class_vertex[r];
+    id[r] = static_cast<uint32_t>(m.positions.size());
+    m.positions.push_back(m.positions[v]);
+    stats.origin.push_back(v);
+    stats.junction.push_back(1);
+    stats.junction[v] = 1;
+    ++stats.split_vertices;
   }
+  for (uint32_t c = 0; c < 3 * n; ++c) m.triangles[c / 3][c % 3] = id[root(c)];
   return stats;
 }
 
