@@ -93,21 +93,21 @@ int direction(const Mesh& m, EdgeUse u) {
   return m.triangles[u.tri][u.corner] < m.triangles[u.tri][(u.corner + 1) % 3] ? 1 : -1;
 }
 
-// Breadth-first orientation across two-triangle edges: a neighbour traversing the shared edge in
-// the same direction is flipped, unless it was already fixed (then the piece is non-orientable
-// there, and the edge will be cut). `edges` is of the mesh before any flip: a flipped triangle
-// (corners 1 and 2 swapped, once at most) has its old edge 2 − k as its edge k.
+// Orientation spread depth-first across two-triangle edges: a neighbour traversing the shared
+// edge in the same direction is flipped, unless it was already fixed (then the piece is
+// non-orientable there, and the edge will be cut). `edges` is of the mesh before any flip: a
+// flipped triangle (corners 1 and 2 swapped, once at most) has its old edge 2 − k as its edge k.
 void orient_consistently(Mesh& m, const EdgeTable& edges, SplitStats& stats) {
   const auto n = static_cast<uint32_t>(m.triangles.size());
   std::vector<uint8_t> fixed(n, 0), reversed(n, 0);
-  std::vector<uint32_t> queue;
+  std::vector<uint32_t> stack;
   for (uint32_t seed = 0; seed < n; ++seed) {
     if (fixed[seed]) continue;
     fixed[seed] = 1;
-    queue.assign(1, seed);
-    while (!queue.empty()) {
-      uint32_t t = queue.back();
-      queue.pop_back();
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      uint32_t t = stack.back();
+      stack.pop_back();
       for (int k = 0; k < 3; ++k) {
         const uint32_t g = edges.group[3 * t + (reversed[t] ? 2 - k : k)];
         if (edges.size(g) != 2) continue;
@@ -124,7 +124,7 @@ void orient_consistently(Mesh& m, const EdgeTable& edges, SplitStats& stats) {
           ++stats.flipped;
         }
         fixed[other.tri] = 1;
-        queue.push_back(other.tri);
+        stack.push_back(other.tri);
       }
     }
   }

@@ -2,7 +2,7 @@
 // borders. Real input is often not (the cow has a pinch vertex, suzanne a non-manifold edge, CAD
 // data junctions everywhere). As the paper does (§8), the mesh is cut into manifold surfaces:
 //   1. triangles with a repeated vertex and exact duplicates (same vertex set) are dropped;
-//   2. each connected piece is oriented consistently where it can be (breadth-first flips across
+//   2. each connected piece is oriented consistently where it can be (depth-first flips across
 //      edges shared by exactly two triangles);
 //   3. every edge that is not shared by exactly two oppositely oriented triangles becomes a cut,
 //      and every vertex gets one copy per fan of triangles joined through uncut edges.
