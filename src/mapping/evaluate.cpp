@@ -217,7 +217,8 @@ bool carry_attributes(const Local& L, Vec2 p, const BorderPlan& plan, const std:
 // Overlay, height and boxes for one planar position; returns false on numerical doubt.
 bool evaluate_position(const Local& L, Vec2 p, const BorderPlan& plan, const CollapseOptions& options,
                        CollapseEvaluation& out, std::vector<CellPoint>& points) {
-  OverlayInput in{&L.nb, &L.frame, L.pos.data(), L.q.data(), p, plan.fixed, plan.moved, -1, options.exhaustive_crossings};
+  OverlayInput in{&L.nb, &L.frame, L.pos.data(), L.q.data(), p, plan.fixed, plan.moved, -1,
+                  options.exhaustive_crossings, options.cost_only};
   if (plan.moved >= 0 && !plan.seam) in.moved_new_tri = plan.fixed == 0 ? 0 : L.nb.new_count() - 1;
   // A seam's moved vertex lies exactly on the new edge (g, to), between two new triangles.
   if (plan.seam) in.moved_new_tri = plan.to - 2 < L.nb.new_count() ? plan.to - 2 : plan.to - 3;

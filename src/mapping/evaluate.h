@@ -42,7 +42,10 @@ struct CollapseOptions {
   bool try_all_candidates = false;  // evaluate every valid 2D position, keep the smallest bound
   bool quadric_hint = true;         // try the neighbourhood's quadric optimum as the first position
   std::vector<CellPoint>* record_overlay = nullptr;  // tests: receives the chosen overlay's points
-  bool cost_only = false;  // only `bound` is needed (queue ordering): skip the rest of the result
+  // Only `bound` is needed, as the queue's key: the rest of the result is skipped, and the bound
+  // may fall short of the guaranteed one by rounding (OverlayInput::key_only). Never a bound to
+  // report.
+  bool cost_only = false;
   bool exhaustive_crossings = false;  // tests: the overlay tests every old/new edge pair
 };
 

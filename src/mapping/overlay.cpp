@@ -346,7 +346,7 @@ void add_crossings(const OverlayInput& in, const NewFan& fan, const uint64_t wed
         out.push_back({x, n0 - o, slope, e.tris, sides, false, first});
       };
       emit(lo, true);
-      if (lo != hi) emit(hi, false);
+      if (lo != hi && !in.key_only) emit(hi, false);
     }
   }
 }

@@ -51,6 +51,11 @@ struct OverlayInput {
   // Tests: look for crossings between every old interior edge and every new edge (the slow,
   // obviously complete version) instead of only the spokes within each old edge's angular sweep.
   bool exhaustive_crossings = false;
+  // Only the queue's key is wanted (CollapseOptions::cost_only): each crossing gives the low end
+  // of its rounding interval and not the high end. The two differ by rounding only, so the key
+  // may fall short of the guaranteed bound by that much. It only orders the queue; the bound of
+  // the collapse made comes from a full evaluation, which has both ends.
+  bool key_only = false;
 };
 
 // Appends every cell vertex of the overlay to `out`. Returns false if a point could not be

@@ -39,9 +39,11 @@ class Simplifier {
         cost_(conn_.twin.size(), std::numeric_limits<double>::infinity()), queue_(conn_.twin.size()),
         touched_(conn_.twin.size(), 0),
         attrs_(mesh, conn_, options) {
-    // The queue is ordered by the bound at the paper's height (§5.2), which is cheap; the collapse
-    // itself, when chosen, re-evaluates with the height that minimises the bound directly, which
-    // can only lower it (minimise_box_bound never returns a worse height).
+    // The queue is ordered by the bound at the paper's height (§5.2), which is cheap, computed
+    // without the rounding intervals' second ends (up to rounding, the same bound). The collapse
+    // itself, when chosen, is evaluated in full: that bound is the one recorded, with the height
+    // that minimises it directly unless the paper's is asked for (minimise_box_bound never
+    // returns a worse height).
     if (options.lock_seams && attrs_.active())
       for (uint32_t v = 0; v < locked_.size(); ++v) locked_[v] |= attrs_.seams().on_seam(v);
     eval_options_.height = HeightRule::MinIncremental;
@@ -278,12 +280,14 @@ SimplifyResult Simplifier::run() {
     // stored per edge, so it is recomputed for the collapse (counted apart from the evaluations).
     ++final_evaluations_;
     CollapseEvaluation ev = evaluate_collapse(view(), h, final_options_);
-    if (!ev.ok() && attrs_.active()) {  // §6: carrying the attributes found a doubt the cost did not
+    // The full evaluation can find a doubt the key's did not: carrying the attributes (§6), or
+    // the high ends of the crossings' rounding intervals, which the key leaves out
+    // (OverlayInput::key_only). The edge is then not collapsible until a collapse nearby.
+    if (!ev.ok()) {
       cost_[h] = std::numeric_limits<double>::infinity();
       ++version_[h];
       continue;
     }
-    if (!ev.ok()) throw std::logic_error("a clean edge's evaluation changed without a nearby collapse");
     if (std::max(bound_, ev.bound) > options_.max_error) {
       result.stop = StopReason::ErrorLimit;
       break;

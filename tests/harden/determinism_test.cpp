@@ -59,8 +59,9 @@ uint64_t simplify_and_hash(const Mesh& m, uint32_t target) {
   return hash_progressive_mesh(r.pm);
 }
 
-// Recorded after the Morton renumbering of session 6 (history in docs/hardening.md).
-constexpr uint64_t kTorusHash = 0xc79878ca64478895ull;
+// Recorded after session 7's change to the queue keys (torus) and session 6's Morton
+// renumbering (bunny); the history is in docs/hardening.md.
+constexpr uint64_t kTorusHash = 0xcc1286b293798380ull;
 constexpr uint64_t kBunnyHash = 0x8c0b94fc5fc75475ull;
 
 TEST(Determinism, WrinkledTorusProgressiveMeshHash) {
