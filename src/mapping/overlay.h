@@ -52,9 +52,10 @@ struct OverlayInput {
   // obviously complete version) instead of only the spokes within each old edge's angular sweep.
   bool exhaustive_crossings = false;
   // Only the queue's key is wanted (CollapseOptions::cost_only): each crossing gives the low end
-  // of its rounding interval and not the high end. The two differ by rounding only, so the key
-  // may fall short of the guaranteed bound by that much. It only orders the queue; the bound of
-  // the collapse made comes from a full evaluation, which has both ends.
+  // of its rounding interval and not the high end. The ends differ by the rounding of the
+  // intersection (by the whole edge only when the two edges are nearly parallel), so the key may
+  // fall a little short of the guaranteed bound. It only orders the queue; the bound of the
+  // collapse made comes from a full evaluation, which has both ends.
   bool key_only = false;
 };
 

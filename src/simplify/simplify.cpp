@@ -40,10 +40,10 @@ class Simplifier {
         touched_(conn_.twin.size(), 0),
         attrs_(mesh, conn_, options) {
     // The queue is ordered by the bound at the paper's height (§5.2), which is cheap, computed
-    // without the rounding intervals' second ends (up to rounding, the same bound). The collapse
-    // itself, when chosen, is evaluated in full: that bound is the one recorded, with the height
-    // that minimises it directly unless the paper's is asked for (minimise_box_bound never
-    // returns a worse height).
+    // without the rounding intervals' second ends: nearly the same bound (see
+    // Evaluate.QueueKeyIsTheFullBoundUpToRounding). The collapse itself, when chosen, is
+    // evaluated in full. That bound is the one recorded, with the height that minimises it
+    // directly unless the paper's is asked for (minimise_box_bound never returns a worse height).
     if (options.lock_seams && attrs_.active())
       for (uint32_t v = 0; v < locked_.size(); ++v) locked_[v] |= attrs_.seams().on_seam(v);
     eval_options_.height = HeightRule::MinIncremental;

@@ -7,6 +7,7 @@
 //    (containment, eq. 9).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -14,6 +15,7 @@
 
 #include "boundlod/generate.h"
 #include "boundlod/simplify.h"
+#include "boundlod/stats.h"
 #include "mapping/evaluate.h"
 #include "mapping/frame.h"
 #include "mapping/one_to_one.h"
@@ -319,6 +321,49 @@ TEST(Evaluate, AngularSweepFindsEveryCrossingThatExhaustiveSearchFinds) {
   }
   std::printf("%d collapses, %d cell points identical\n", compared, points);
   EXPECT_GT(compared, 3000);
+}
+
+// The queue's key (cost_only) leaves out the high end of each crossing's rounding interval
+// (OverlayInput::key_only): on every edge of these meshes, with zero and with random old boxes,
+// it must agree with the full evaluation at the same height rule on whether the edge collapses,
+// never exceed its bound (its points are a subset, at the same height), and fall short of it by
+// rounding only. Borders are included (the terrain), and coarse meshes with long crossings.
+TEST(Evaluate, QueueKeyIsTheFullBoundUpToRounding) {
+  const Mesh coarse = extract_lod(simplify(make_wrinkled_torus(24), {.target_triangles = 60}).pm, 60);
+  int compared = 0, with_crossings = 0;
+  double worst = 0;
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> side(0, 0.01);
+  for (const Mesh& m : {make_terrain(16, 0.3, 11), jitter(make_sphere(12, 18), 0.03, 12),
+                        jitter(make_wrinkled_torus(16), 0.02, 13), coarse}) {
+    const double diagonal = bbox_diagonal(m);
+    Connectivity c = build_connectivity(m.triangles, m.positions.size());
+    for (bool random_boxes : {false, true}) {
+      std::vector<Box> boxes(m.triangles.size());
+      if (random_boxes)
+        for (Box& b : boxes) b.lo = {-side(rng), -side(rng), -side(rng)}, b.hi = {side(rng), side(rng), side(rng)};
+      MeshView view{&c, &m.positions, &boxes};
+      std::vector<CellPoint> overlay;
+      for (uint32_t h = 0; h < c.twin.size(); ++h) {
+        if (c.twin[h] != kNone && c.twin[h] < h) continue;
+        CollapseOptions full_opt{.height = HeightRule::MinIncremental, .record_overlay = &overlay};
+        const CollapseEvaluation full = evaluate_collapse(view, h, full_opt);
+        const CollapseEvaluation key =
+            evaluate_collapse(view, h, {.height = HeightRule::MinIncremental, .cost_only = true});
+        ASSERT_EQ(key.reason, full.reason) << "edge " << h;
+        if (!full.ok()) continue;
+        ASSERT_LE(key.bound, full.bound) << "edge " << h;
+        worst = std::max(worst, (full.bound - key.bound) / diagonal);
+        ASSERT_LE(full.bound - key.bound, 1e-12 * diagonal) << "edge " << h;
+        ++compared;
+        with_crossings += std::any_of(overlay.begin(), overlay.end(), [](const CellPoint& p) { return !p.representative; });
+      }
+    }
+  }
+  std::printf("%d edges, %d with a crossing's second end; largest shortfall %.3g of the diagonal\n", compared,
+              with_crossings, worst);
+  EXPECT_GT(compared, 3000);
+  EXPECT_GT(with_crossings, compared / 2);
 }
 
 TEST(Evaluate, BorderCollapsesHoldAgainstBruteForce) {
