@@ -133,13 +133,11 @@ bool add_generated_vertex(const OverlayInput& in, std::vector<CellPoint>& out) {
     const auto& t = in.nb->old_tris[k];
     const Vec2 q0 = in.local_q[t[0]], q1 = in.local_q[t[1]], q2 = in.local_q[t[2]];
     const Sign s0 = geom::orient2d(q0, q1, in.p), s1 = geom::orient2d(q1, q2, in.p), s2 = geom::orient2d(q2, q0, in.p);
-    if ((static_cast<int>(s0 == Sign::Negative) | static_cast<int>(s1 == Sign::Negative) |
-         static_cast<int>(s2 == Sign::Negative)) != 0)
-      continue;  // certainly outside
+    if (s0 == Sign::Negative || s1 == Sign::Negative || s2 == Sign::Negative) continue;  // certainly outside
     // Barycentric coordinates in a projected needle would amplify rounding past the slack
     // (not when g sits on one of its vertices: the weights are then exactly 1, 0, 0).
     const bool at_vertex = in.fixed >= 0 && (t[0] == in.fixed || t[1] == in.fixed || t[2] == in.fixed);
-    if (!at_vertex && smallest_angle_sine(in.local_q[t[0]], in.local_q[t[1]], in.local_q[t[2]]) < kMinProjectedSine) return false;
+    if (!at_vertex && smallest_angle_sine(q0, q1, q2) < kMinProjectedSine) return false;
     out.push_back({in.p, lift(*in.frame, in.p, 0) - old_surface(in, k, in.p), 1.0, bit(k), all_new, true});
     found = true;
     if (s0 == Sign::Positive && s1 == Sign::Positive && s2 == Sign::Positive) break;

@@ -63,6 +63,7 @@ struct EdgeTable {
   std::vector<EdgeUse> uses;
   std::vector<uint32_t> start;  // group g is uses[start[g], start[g + 1])
   std::vector<uint32_t> group;  // per corner 3·t + k: the group of the edge from corner k to k + 1
+  uint32_t groups() const { return static_cast<uint32_t>(start.size() - 1); }
   size_t size(uint32_t g) const { return start[g + 1] - start[g]; }
   const EdgeUse* begin(uint32_t g) const { return uses.data() + start[g]; }
 };
@@ -147,7 +148,7 @@ SplitStats make_manifold(Mesh& m) {
   const auto nc = static_cast<uint32_t>(m.triangles.size() * 3);
   std::vector<uint32_t> parent(nc);
   std::iota(parent.begin(), parent.end(), 0u);
-  for (uint32_t g = 0; g + 1 < edges.start.size(); ++g) {
+  for (uint32_t g = 0; g < edges.groups(); ++g) {
     const EdgeUse* list = edges.begin(g);
     if (edges.size(g) == 1) continue;  // an ordinary border edge
     if (edges.size(g) != 2 || direction(m, list[0]) == direction(m, list[1])) {
