@@ -116,6 +116,25 @@ TEST(CliInput, FileWithoutTrianglesIsRefusedByEverySurfaceCommand) {
   EXPECT_EQ(run_cli(dir, "info \"" + in + "\"").exit_code, 0);
 }
 
+// Faces that all repeat a vertex are segments and points: the simplifier drops them, so they
+// are refused like a file without faces rather than simplified to nothing.
+TEST(CliInput, FileOfDegenerateFacesOnlyIsRefused) {
+  auto dir = test::temp_dir();
+  const std::string in = (dir / "slivers.obj").string();
+  std::ofstream(in) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 1 2\nf 2 3 3\n";
+  const std::string out = (dir / "out.obj").string();
+  for (const std::string& cmd : {"simplify \"" + in + "\" -o \"" + out + "\" --ratio 0.5", "measure \"" + in + "\" \"" + in + "\""}) {
+    CliRun r = run_cli(dir, cmd);
+    EXPECT_EQ(r.exit_code, 1) << cmd << "\n" << r.out;
+    EXPECT_NE(r.out.find("slivers.obj: no proper triangles: all 2 face(s) repeat a vertex"), std::string::npos)
+        << cmd << "\n" << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // One proper triangle is enough to be a surface.
+  std::ofstream(in, std::ios::app) << "f 1 2 3\n";
+  EXPECT_EQ(run_cli(dir, "simplify \"" + in + "\" -o \"" + out + "\" --ratio 0.5").exit_code, 0);
+}
+
 TEST(CliInfo, BunnyMatchesTheModelsReadme) {
   BOUNDLOD_REQUIRE_MODEL(bunny, "stanford-bunny.obj");
   auto dir = test::temp_dir();
