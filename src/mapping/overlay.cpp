@@ -56,10 +56,17 @@ struct FanTriangle {
   double inv_area;
 };
 
+// Room for one triangle, left uninitialised: only the fan's first new_count() are written and read
+// (Vec2 and Vec3 zero themselves, and zeroing all 64 was 0.7 % of a run's instructions).
+union FanSlot {
+  FanTriangle f;
+  FanSlot() {}
+};
+
 struct NewFan {
   Vec2 p;   // g's planar position (a copy: the fan is local, so writes to the output can't alias it)
   Vec3 g0;
-  FanTriangle tri[64];  // at most 64 new triangles (the masks are 64 bits)
+  FanSlot tri[64];      // at most 64 new triangles (the masks are 64 bits)
   uint64_t sides[64];   // per ring vertex j: new_tris_at_ring(j), the new triangles at spoke j
 };
 
@@ -69,17 +76,15 @@ void prepare_fan(const OverlayInput& in, NewFan& fan) {
   for (int j = 0; j < in.nb->ring_size(); ++j) fan.sides[j] = new_tris_at_ring(*in.nb, j);
   for (int j = 0; j < in.nb->new_count(); ++j) {
     NewTri nt = new_tri(in, j);
-    FanTriangle& f = fan.tri[j];
-    f.qb = in.local_q[nt.w0], f.qc = in.local_q[nt.w1];
-    f.pb = in.local_pos[nt.w0], f.pc = in.local_pos[nt.w1];
-    f.inv_area = 1.0 / cross(f.qb - in.p, f.qc - in.p);
+    const Vec2 qb = in.local_q[nt.w0], qc = in.local_q[nt.w1];
+    fan.tri[j].f = {qb, qc, in.local_pos[nt.w0], in.local_pos[nt.w1], 1.0 / cross(qb - in.p, qc - in.p)};
   }
 }
 
 // N(x) − (slope · t · d) for x in new triangle j: the new surface at t = 0, and g's weight (its
 // barycentric coordinate, extrapolated when x is outside by rounding).
 Vec3 new_surface(const NewFan& fan, int j, Vec2 x, double& slope) {
-  const FanTriangle& f = fan.tri[j];
+  const FanTriangle& f = fan.tri[j].f;
   const double w0 = cross(f.qb - x, f.qc - x) * f.inv_area, w1 = cross(f.qc - x, fan.p - x) * f.inv_area;
   const double w2 = 1.0 - w0 - w1;
   slope = w0;
