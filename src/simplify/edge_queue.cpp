@@ -2,6 +2,16 @@
 
 namespace boundlod {
 
+namespace {
+constexpr std::align_val_t kLine{64};
+void free_aligned(QueueEntry* p) { ::operator delete[](p, kLine); }
+}  // namespace
+
+EdgeQueue::EdgeQueue(size_t half_edges)
+    : storage_(static_cast<QueueEntry*>(::operator new[]((half_edges + 3) * sizeof(QueueEntry), kLine)), free_aligned),
+      heap_(storage_.get() + 3),
+      slot_(half_edges, kAbsent) {}
+
 // Moves e up from index i (a hole) to where its parent pops before it.
 void EdgeQueue::sift_up(size_t i, QueueEntry e) {
   while (i > 0) {
@@ -15,7 +25,7 @@ void EdgeQueue::sift_up(size_t i, QueueEntry e) {
 
 // Moves e down from index i (a hole) to where no child pops before it.
 void EdgeQueue::sift_down(size_t i, QueueEntry e) {
-  const size_t n = heap_.size();
+  const size_t n = size_;
   for (;;) {
     const size_t first = 4 * i + 1;
     if (first >= n) break;
@@ -30,17 +40,15 @@ void EdgeQueue::sift_down(size_t i, QueueEntry e) {
 }
 
 void EdgeQueue::pop() {
-  slot_[heap_.front().h] = kAbsent;
-  const QueueEntry last = heap_.back();
-  heap_.pop_back();
-  if (!heap_.empty()) sift_down(0, last);
+  slot_[heap_[0].h] = kAbsent;
+  const QueueEntry last = heap_[--size_];
+  if (size_ > 0) sift_down(0, last);
 }
 
 void EdgeQueue::push(const QueueEntry& e) {
   const uint32_t at = slot_[e.h];
   if (at == kAbsent) {
-    heap_.push_back(e);
-    sift_up(heap_.size() - 1, e);
+    sift_up(size_++, e);
     return;
   }
   // Replace in place: the new key may belong above or below the old one's position.

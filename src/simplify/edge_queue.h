@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace boundlod {
@@ -30,11 +31,12 @@ inline bool pops_before(const QueueEntry& a, const QueueEntry& b) {
 
 class EdgeQueue {
  public:
-  explicit EdgeQueue(size_t half_edges) : slot_(half_edges, kAbsent) {}
+  // Room for one entry per half-edge, allocated once (see heap_).
+  explicit EdgeQueue(size_t half_edges);
 
-  bool empty() const { return heap_.empty(); }
-  size_t size() const { return heap_.size(); }
-  const QueueEntry& top() const { return heap_.front(); }
+  bool empty() const { return size_ == 0; }
+  size_t size() const { return size_; }
+  const QueueEntry& top() const { return heap_[0]; }
   void pop();
   // Inserts e, or replaces the entry of e.h if it is queued.
   void push(const QueueEntry& e);
@@ -48,7 +50,12 @@ class EdgeQueue {
   void sift_up(size_t i, QueueEntry e);
   void sift_down(size_t i, QueueEntry e);
 
-  std::vector<QueueEntry> heap_;
+  // The entries, 16 bytes each, placed so that the four children 4i + 1 … 4i + 4 of every node
+  // fill one 64-byte cache line: the storage is 64-byte aligned and the heap starts 3 entries in.
+  // (A vector's 16-byte alignment split most sibling groups across two lines.)
+  std::unique_ptr<QueueEntry[], void (*)(QueueEntry*)> storage_;
+  QueueEntry* heap_;
+  size_t size_ = 0;
   std::vector<uint32_t> slot_;  // per half-edge: its index in heap_, or kAbsent
 };
 
