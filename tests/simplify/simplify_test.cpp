@@ -9,6 +9,7 @@
 #include "boundlod/measure.h"
 #include "boundlod/simplify.h"
 #include "boundlod/stats.h"
+#include "geom/test_rng.h"
 #include "mesh/split.h"
 #include "support/models.h"
 #include "support/sanitizer_scale.h"
@@ -63,6 +64,45 @@ TEST(Simplify, GuaranteeHoldsOnSphere) {
 
 TEST(Simplify, GuaranteeHoldsOnNoisyTerrainWithItsBorder) {
   check_levels("terrain", make_terrain(60, 0.15, 2), {0.5, 0.1, 0.02, 0.005}, true);
+}
+
+// Random rough meshes: the three generators, every vertex displaced by noise from a millionth to
+// a tenth of the size, the whole stretched (up to 10^4 between axes) and moved far from the
+// origin, simplified to a random level. Rough, stretched and offset geometry is where the
+// projections fold, the kernels are thin and the rounding is largest: measured ≤ bound must
+// still hold at an intermediate level and at the last one, with the connectivity validated
+// after every collapse.
+TEST(Simplify, GuaranteeHoldsOnRandomRoughStretchedMeshes) {
+  geom::test::Rng rng(20261217);
+  const double noise[] = {1e-6, 1e-3, 0.02, 0.1};
+  for (int trial = 0; trial < 24; ++trial) {
+    Mesh m = trial % 3 == 0   ? make_sphere(rng.integer(8, 14), rng.integer(10, 18))
+             : trial % 3 == 1 ? make_terrain(rng.integer(12, 18), rng.uniform(0.05, 0.4), rng.next())
+                              : make_wrinkled_torus(rng.integer(10, 16), rng.integer(2, 9), rng.uniform(0, 0.1));
+    const double amplitude = noise[trial % 4];
+    Vec3 scale{std::pow(10.0, rng.uniform(-2, 2)), std::pow(10.0, rng.uniform(-2, 2)), std::pow(10.0, rng.uniform(-2, 2))};
+    Vec3 offset{rng.uniform(-1, 1) * 1e4 * scale.x, rng.uniform(-1, 1) * 1e4 * scale.y, rng.uniform(-1, 1) * 1e4 * scale.z};
+    for (Vec3& v : m.positions) {
+      for (int i = 0; i < 3; ++i) v[i] += amplitude * rng.uniform(-1, 1);
+      v = Vec3{v.x * scale.x, v.y * scale.y, v.z * scale.z} + offset;
+    }
+    const auto n = static_cast<uint32_t>(m.triangles.size());
+    const double last = rng.uniform(0.005, 0.2);
+    SimplifyResult r = simplify(m, {.target_triangles = static_cast<uint32_t>(n * last), .heavy_checks = true});
+    double diagonal = 0;
+    for (size_t steps : {r.pm.collapses.size() / 2, r.pm.collapses.size()}) {
+      Mesh lod = extract_steps(r.pm, steps);
+      const double bound = bound_after(r.pm, steps);
+      HausdorffResult h = measure_hausdorff(lod, m, {.sampling = {.samples = test::referee_samples(40000)}});
+      diagonal = h.bbox_diagonal;
+      EXPECT_LE(h.hausdorff, bound) << "trial " << trial << " after " << steps << " of " << r.pm.collapses.size()
+                                    << " collapses (" << lod.triangles.size() << " of " << n << " triangles)";
+      EXPECT_EQ(compute_stats(lod).euler_characteristic, compute_stats(extract_steps(r.pm, 0)).euler_characteristic)
+          << "trial " << trial;
+    }
+    std::printf("trial %2d: %4u -> %4u triangles, noise %g, bound %.3g of the diagonal\n", trial, n, r.triangles,
+                amplitude, r.bound / diagonal);
+  }
 }
 
 TEST(Simplify, NonManifoldFinsKeepTheirJunction) {
