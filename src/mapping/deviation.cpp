@@ -74,8 +74,9 @@ namespace {
 // scalar ones: (lo.x, lo.y) grows by min, (−lo.z, hi.x) and (hi.y, hi.z) by max (lo.z is kept
 // negated: min(a, b) = −max(−a, −b) exactly). Adding an offset is exact lane by lane, as in the
 // scalar code, so the boxes are the same numbers (up to the sign of a zero, which the bound's
-// absolute values do not see). A NaN now poisons the box, and so the bound, and the evaluation is
-// rejected (std::min and std::max would have dropped it).
+// absolute values do not see). A NaN does not survive here either (min_pd and max_pd return their
+// second operand when one is NaN, so a later point replaces it): propagate_boxes refuses
+// non-finite points before they reach a box.
 struct PairBox {
   __m128d a, b, c;
 };
@@ -145,6 +146,10 @@ double propagate_boxes(const std::vector<CellPoint>& points, Vec3 d, double t, c
   PairBox u = empty_pair_box();
   for (const CellPoint& p : points) {
     if (!p.old_mask) return HUGE_VAL;  // a cell point always touches an old triangle: doubt, reject
+    // A NaN or infinite deviation (a flat triangle's 0/0, an overflow) says nothing about the
+    // surface there, and the box arithmetic would drop it: the evaluation is rejected. (A sum of
+    // finite numbers that overflows is refused too, which is only more cautious.)
+    if (!std::isfinite(p.base.x + p.base.y + p.base.z + p.slope)) return HUGE_VAL;
     // The union of the old boxes here, moved by −D (rounding is monotone, so moving the union
     // equals the union of the moved boxes exactly).
     if (p.old_mask != union_mask) {

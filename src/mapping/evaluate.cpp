@@ -149,9 +149,22 @@ Reject project_old(Local& L, int origin_local) {
   return Reject::None;
 }
 
+// True if an old triangle at local vertex v is a needle in the planar map (or flat): its
+// barycentric coordinates would amplify rounding past the slack.
+bool needle_at(const Local& L, int v) {
+  for (const auto& t : L.nb.old_tris)
+    if ((t[0] == v || t[1] == v || t[2] == v) && smallest_angle_sine(L.q[t[0]], L.q[t[1]], L.q[t[2]]) < kMinProjectedSine)
+      return true;
+  return false;
+}
+
 // §5.4 for a border edge: old vertex `moved` slides onto g's new border edge at its arc-length
 // position along the old chain. The old mesh with that vertex moved must still be a valid
 // (positively oriented, non-overlapping) triangulation: it is the planar map of the collapse.
+// At an ear (the moved vertex's one triangle has both of its border edges) the slide flattens
+// that triangle onto the new edge: the rounded slid position may still pass the orientation
+// test, so a needle or flat triangle at the moved vertex is refused too (the other end's plan,
+// which keeps the ear's corner, remains).
 bool slide_along_border(Local& L, const BorderPlan& plan) {
   const int m = L.nb.ring_size();
   // keep a: chain a → b → ring[0] becomes a → ring[0]; keep b: ring[m−1] → a → b becomes
@@ -163,7 +176,7 @@ bool slide_along_border(Local& L, const BorderPlan& plan) {
   if (!(l0 + l1 > 0)) return false;
   const double s = l0 / (l0 + l1);
   L.q[mid] = L.q[from] + s * (L.q[to] - L.q[from]);
-  if (!all_positive(L.nb.old_tris, L.q.data())) return false;
+  if (!all_positive(L.nb.old_tris, L.q.data()) || needle_at(L, mid)) return false;
   return fans_once(L);
 }
 

@@ -139,11 +139,14 @@ bool add_generated_vertex(const OverlayInput& in, std::vector<CellPoint>& out) {
     const Vec2 q0 = in.local_q[t[0]], q1 = in.local_q[t[1]], q2 = in.local_q[t[2]];
     const Sign s0 = geom::orient2d(q0, q1, in.p), s1 = geom::orient2d(q1, q2, in.p), s2 = geom::orient2d(q2, q0, in.p);
     if (s0 == Sign::Negative || s1 == Sign::Negative || s2 == Sign::Negative) continue;  // certainly outside
-    // Barycentric coordinates in a projected needle would amplify rounding past the slack
-    // (not when g sits on one of its vertices: the weights are then exactly 1, 0, 0).
-    const bool at_vertex = in.fixed >= 0 && (t[0] == in.fixed || t[1] == in.fixed || t[2] == in.fixed);
+    // Barycentric coordinates in a projected needle would amplify rounding past the slack. When
+    // g sits exactly on one of its vertices (pinned, §5.4) the old surface there is that vertex
+    // itself: no coordinates are computed (in a flat triangle they would be 0/0).
+    const bool at_vertex = in.fixed >= 0 && in.local_q[in.fixed] == in.p &&
+                           (t[0] == in.fixed || t[1] == in.fixed || t[2] == in.fixed);
     if (!at_vertex && smallest_angle_sine(q0, q1, q2) < kMinProjectedSine) return false;
-    out.push_back({in.p, lift(*in.frame, in.p, 0) - old_surface(in, k, in.p), 1.0, bit(k), all_new, true});
+    const Vec3 old = at_vertex ? in.local_pos[in.fixed] : old_surface(in, k, in.p);
+    out.push_back({in.p, lift(*in.frame, in.p, 0) - old, 1.0, bit(k), all_new, true});
     found = true;
     if (s0 == Sign::Positive && s1 == Sign::Positive && s2 == Sign::Positive) break;
   }

@@ -62,7 +62,7 @@ uint64_t simplify_and_hash(const Mesh& m, uint32_t target) {
 // Recorded after session 7's change to the queue keys (torus) and session 6's Morton
 // renumbering (bunny); the history is in docs/hardening.md.
 constexpr uint64_t kTorusHash = 0xcc1286b293798380ull;
-constexpr uint64_t kBunnyHash = 0x8c0b94fc5fc75475ull;
+constexpr uint64_t kBunnyHash = 0x994eaff3120dbce0ull;
 
 TEST(Determinism, WrinkledTorusProgressiveMeshHash) {
   const Mesh m = make_wrinkled_torus(40);

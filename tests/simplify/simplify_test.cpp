@@ -105,6 +105,30 @@ TEST(Simplify, GuaranteeHoldsOnRandomRoughStretchedMeshes) {
   }
 }
 
+// Stretched terrain grids: a corner whose one triangle has both border edges is an ear, and
+// sliding the ear's vertex onto the new border edge flattens that triangle. Rounding could let it
+// pass as positively oriented, its 0/0 barycentric coordinates then gave a NaN deviation, and the
+// box arithmetic dropped it: bounds of 1e-8 for a measured 1e-3 (found by the test above with more
+// trials, session 8). Many small grids, each simplified as far as it goes, measured twice.
+TEST(Simplify, GuaranteeHoldsAtTheCornersOfStretchedTerrains) {
+  geom::test::Rng rng(7);
+  for (int trial = 0; trial < 60; ++trial) {
+    Mesh m = make_terrain(rng.integer(3, 8), rng.uniform(0.05, 0.4), rng.next());
+    const double amplitude = std::pow(10.0, rng.uniform(-6, -1));
+    Vec3 scale{std::pow(10.0, rng.uniform(-2, 2)), std::pow(10.0, rng.uniform(-2, 2)), std::pow(10.0, rng.uniform(-2, 2))};
+    Vec3 offset{rng.uniform(-1, 1) * 1e4 * scale.x, rng.uniform(-1, 1) * 1e4 * scale.y, rng.uniform(-1, 1) * 1e4 * scale.z};
+    for (Vec3& v : m.positions) {
+      for (int i = 0; i < 3; ++i) v[i] += amplitude * rng.uniform(-1, 1);
+      v = Vec3{v.x * scale.x, v.y * scale.y, v.z * scale.z} + offset;
+    }
+    SimplifyResult r = simplify(m, {.heavy_checks = true});
+    for (size_t steps : {r.pm.collapses.size() / 2, r.pm.collapses.size()}) {
+      HausdorffResult h = measure_hausdorff(extract_steps(r.pm, steps), m, {.sampling = {.samples = test::referee_samples(20000)}});
+      EXPECT_LE(h.hausdorff, bound_after(r.pm, steps)) << "trial " << trial << " after " << steps << " collapses";
+    }
+  }
+}
+
 TEST(Simplify, NonManifoldFinsKeepTheirJunction) {
   // Three pages on one spine: the spine is a junction of three surfaces. Its vertices are
   // locked, so every LOD keeps it and the pages stay joined (no crack).
