@@ -25,12 +25,42 @@ Vec3 closest_point_on_edges(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
   return best;
 }
 
+// The foot of p on the triangle's plane when it is inside, else the nearest point of the edges.
+// Stable however thin the triangle: n is the cross product at the largest angle (relative error
+// ε / sin of that angle), and a foot misjudged inside or outside lies within rounding of an edge,
+// where the two answers agree.
+Vec3 closest_point_by_plane(Vec3 p, Vec3 a, Vec3 b, Vec3 c, Vec3 n) {
+  const Vec3 foot = p - (dot(p - a, n) / dot(n, n)) * n;
+  const bool inside = dot(cross(b - a, foot - a), n) >= 0 && dot(cross(c - b, foot - b), n) >= 0 &&
+                      dot(cross(a - c, foot - c), n) >= 0;
+  return inside ? foot : closest_point_on_edges(p, a, b, c);
+}
+
 }  // namespace
 
 Vec3 closest_point_on_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
+  // The region tests below lose about ε / sin(angle at a) of accuracy (their products cancel), so
+  // a is the corner with the largest angle, opposite the longest edge (a rotation: the orientation
+  // is kept). A needle then loses nothing; before, a needle of aspect 10^7 with its sharp corner
+  // at a was off by 10^-7 of its length (session 8).
+  const double lab = distance_squared(a, b), lbc = distance_squared(b, c), lca = distance_squared(c, a);
+  if (lab >= lbc && lab >= lca) {
+    const Vec3 t = c;
+    c = b, b = a, a = t;  // longest edge ab: start at c
+  } else if (lca >= lbc) {
+    const Vec3 t = a;
+    a = b, b = c, c = t;  // longest edge ca: start at b
+  }
   Vec3 ab = b - a, ac = c - a;
   Vec3 n = cross(ab, ac);
-  if (dot(n, n) == 0) return closest_point_on_edges(p, a, b, c);
+  const double sine2 = dot(n, n) / (dot(ab, ab) * dot(ac, ac));  // of the largest angle
+  // A segment, or so nearly one that its plane's rounding (ε / sin) would exceed its width (sin,
+  // relative to its size; they cross at sin = √ε ≈ 1.5e-8): its edges, which are within its
+  // inradius of every point of it.
+  if (!(sine2 >= 2.2e-16)) return closest_point_on_edges(p, a, b, c);
+  // The largest angle is still obtuse enough that the region tests' products cancel (measured:
+  // 1.8e-5 off on a cap of length 285 with sin 2.6e-3, session 8): the plane and the edges.
+  if (sine2 < 1e-2) return closest_point_by_plane(p, a, b, c, n);
 
   // Vertex region A.
   Vec3 ap = p - a;

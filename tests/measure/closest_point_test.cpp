@@ -116,6 +116,39 @@ TEST(ClosestPoint, SliverTrianglesStayOnTheTriangle) {
   }
 }
 
+// Needles (aspect 10^3 to 10^8, the sharp corner anywhere) far from the origin: a point at a
+// known height h above a point x inside the triangle is at distance |h| exactly. Before the
+// corner with the largest angle led the region tests, a needle of aspect 10^7 was off by 10^-7
+// of its length.
+TEST(ClosestPoint, NeedlesFarFromTheOriginAreExact) {
+  Rng rng{11};
+  double worst = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const double length = std::pow(10.0, rng.in(-2, 4)), aspect = std::pow(10.0, rng.in(3, 8));
+    const Vec3 origin = std::pow(10.0, rng.in(0, 6)) * rng.point(1);
+    // A needle along a random direction u, width along v ⊥ u, normal w.
+    Vec3 u = rng.point(1);
+    u = (1 / std::sqrt(dot(u, u))) * u;
+    Vec3 v = cross(u, Vec3{0.3, 0.5, 0.8});
+    v = (1 / std::sqrt(dot(v, v))) * v;
+    const Vec3 w = cross(u, v);
+    Vec3 corner[3] = {origin, origin + length * u + (length / aspect) * v, origin + length * u - (length / aspect) * v};
+    const int sharp = trial % 3;  // which argument is the sharp corner
+    Vec3 a = corner[(3 - sharp) % 3], b = corner[(4 - sharp) % 3], c = corner[(5 - sharp) % 3];
+    const double s = rng.in(0.05, 0.95), t = rng.in(-0.9, 0.9);
+    const Vec3 x = origin + (s * length) * u + (t * s * length / aspect) * v;
+    const double h = length * std::pow(10.0, rng.in(-9, 0)) * (trial % 2 ? 1 : -1);
+    const Vec3 p = x + h * w;
+    const double d = std::sqrt(distance_squared(p, closest_point_on_triangle(p, a, b, c)));
+    // Rounding: the corners and p are stored to a unit in the last place of the origin's
+    // coordinates; everything else is relative to the needle's length.
+    const double tolerance = 1e-13 * length + 8e-16 * std::sqrt(dot(origin, origin));
+    ASSERT_NEAR(d, std::fabs(h), tolerance) << "trial " << trial << " aspect " << aspect << " length " << length;
+    worst = std::max(worst, std::fabs(d - std::fabs(h)) / tolerance);
+  }
+  RecordProperty("worst_error_over_tolerance", std::to_string(worst));
+}
+
 // A soup of random triangles of various sizes, some overlapping, some far away.
 Mesh random_soup(Rng& rng, int n) {
   Mesh m;
