@@ -10,6 +10,7 @@ target_sources(boundlod_cli PRIVATE
   cmd_extract.cpp
   cmd_view.cpp
   surface_input.cpp
+  bound_text.cpp
   static_server.cpp
   progress.cpp
   threads.cpp

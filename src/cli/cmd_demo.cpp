@@ -11,6 +11,7 @@
 #include "boundlod/io.h"
 #include "boundlod/measure.h"
 #include "boundlod/simplify.h"
+#include "cli/bound_text.h"
 #include "cli/commands.h"
 #include "cli/threads.h"
 
@@ -48,8 +49,8 @@ int run_demo(const DemoArgs& args) {
     HausdorffResult h = measure_hausdorff(scene.parts[0].mesh, torus, {.sampling = {.samples = 200000}});
     const bool ok = h.hausdorff <= bound;
     all_ok = all_ok && ok;
-    const std::string texture = args.keep_uvs ? fmt::format("{:.6g}", texture_bound_after(r.pm, steps)) : "";
-    fmt::print("{:>5} {:>9} {:>12.6g} {:>12.6g} {:>9} {:>12}  {}\n", level, scene.parts[0].mesh.triangles.size(), bound,
+    const std::string texture = args.keep_uvs ? rounded_up(texture_bound_after(r.pm, steps)) : "";
+    fmt::print("{:>5} {:>9} {:>12} {:>12.6g} {:>9} {:>12}  {}\n", level, scene.parts[0].mesh.triangles.size(), rounded_up(bound),
                h.hausdorff, ok ? "yes" : "NO", texture, file);
   }
   fmt::print("\nbound = guaranteed two-sided distance to the input (successive mappings + boxes);\n"

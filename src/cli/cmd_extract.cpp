@@ -10,6 +10,7 @@
 #include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
 #include "boundlod/stats.h"
+#include "cli/bound_text.h"
 #include "cli/commands.h"
 #include "cli/error_option.h"
 
@@ -72,8 +73,8 @@ void run(const ExtractArgs& args) {
                                               {"bound", bound}}
                            .dump(2));
   } else if (!args.quiet) {
-    fmt::print("{} -> {}: {} -> {} triangles, guaranteed bound {:.6g}\n", args.input, args.output, total, triangles,
-               bound);
+    fmt::print("{} -> {}: {} -> {} triangles, guaranteed bound {}\n", args.input, args.output, total, triangles,
+               rounded_up(bound));
   }
 }
 

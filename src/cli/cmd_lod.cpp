@@ -17,6 +17,7 @@
 #include "boundlod/measure.h"
 #include "boundlod/simplify.h"
 #include "boundlod/stats.h"
+#include "cli/bound_text.h"
 #include "cli/commands.h"
 #include "cli/error_option.h"
 #include "cli/progress.h"
@@ -115,8 +116,9 @@ void print_table(const LodScene& scene, const std::vector<std::vector<double>>& 
   for (size_t p = 0; p < scene.parts.size(); ++p)
     for (const LodLevel& l : scene.parts[p].chain.levels) {
       std::string name = scene.parts[p].name.substr(0, 20);
-      fmt::print("{:<20} {:>5} {:>10} {:>12.5g} {:>9.4f} {:>12.5g} {:>10}", name, l.index, l.triangles, l.bound,
-                 100 * l.bound_relative, l.switch_distance,
+      // Bounds and switching distances rounded up: a level is good from its distance on.
+      fmt::print("{:<20} {:>5} {:>10} {:>12} {:>9.4f} {:>12} {:>10}", name, l.index, l.triangles, rounded_up(l.bound, 5),
+                 100 * l.bound_relative, rounded_up(l.switch_distance, 5),
                  std::isfinite(l.screen_coverage) ? fmt::format("{:.4g}", l.screen_coverage) : "-");
       if (p < measured.size()) fmt::print(" {:>12.5g}", measured[p][l.index]);
       fmt::print("\n");
@@ -169,8 +171,8 @@ void run(const LodArgs& args) {
       Mesh mesh = part.mesh;
       keep_all_attributes(mesh, so);  // §6: every level keeps UVs, normals, colours, material
       SimplifyResult r = simplify(mesh, so);
-      notes[i] = fmt::format("{}: {} -> {} triangles, bound {:.6g}, {} ({} collapses, {} evaluations) in {:.2f} s",
-                             part.name, n, r.triangles, r.bound, stop_reason_name(r.stop), r.collapses, r.evaluations,
+      notes[i] = fmt::format("{}: {} -> {} triangles, bound {}, {} ({} collapses, {} evaluations) in {:.2f} s",
+                             part.name, n, r.triangles, rounded_up(r.bound), stop_reason_name(r.stop), r.collapses, r.evaluations,
                              std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
       pm = std::move(r.pm);
     } else {

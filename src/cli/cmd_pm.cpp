@@ -11,6 +11,7 @@
 #include "boundlod/io.h"
 #include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
+#include "cli/bound_text.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "cli/surface_input.h"
@@ -65,9 +66,9 @@ void run(const PmArgs& args) {
   } else if (!args.quiet) {
     fmt::print("{} -> {}: {} part(s) in {:.2f} s\n", args.input, args.output, file.parts.size(), seconds);
     for (const PmPart& p : file.parts)
-      fmt::print("  {}: {} -> {} triangles in {} collapses, coarsest bound {:.6g}\n", p.name,
+      fmt::print("  {}: {} -> {} triangles in {} collapses, coarsest bound {}\n", p.name,
                  p.pm.triangles_after.front(), p.pm.triangles_after.back(), p.pm.collapses.size(),
-                 bound_after(p.pm, p.pm.collapses.size()));
+                 rounded_up(bound_after(p.pm, p.pm.collapses.size())));
   }
 }
 

@@ -12,6 +12,7 @@
 #include "boundlod/measure.h"
 #include "boundlod/simplify.h"
 #include "boundlod/stats.h"
+#include "cli/bound_text.h"
 #include "cli/commands.h"
 #include "cli/error_option.h"
 #include "cli/surface_input.h"
@@ -106,8 +107,9 @@ void run(const SimplifyArgs& args) {
   } else {
     fmt::print("{} -> {}: {} -> {} triangles in {:.3f} s ({} part{})\n", args.input, args.output, input_triangles,
                triangles, seconds, scene.parts.size(), scene.parts.size() == 1 ? "" : "s");
-    fmt::print("guaranteed bound {:.6g} ({:.4g}% of the bbox diagonal {:.6g})\n", bound, 100 * relative, diagonal);
-    if (textured) fmt::print("texture bound {:.6g} (see docs/textures.md for what it covers)\n", texture_bound);
+    fmt::print("guaranteed bound {} ({}% of the bbox diagonal {:.6g})\n", rounded_up(bound), rounded_up(100 * relative, 4),
+               diagonal);
+    if (textured) fmt::print("texture bound {} (see docs/textures.md for what it covers)\n", rounded_up(texture_bound));
     fmt::print("stopped: {} ({} collapses, {} evaluations)\n", stop_reason_name(stop), collapses, evaluations);
   }
 }
