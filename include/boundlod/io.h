@@ -6,6 +6,7 @@
 // folder and rename it over the target, so a failure never leaves a half-written file.
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -26,10 +27,13 @@ struct ReadOptions {
 Scene read_scene(const std::filesystem::path& file, const ReadOptions& options = {});
 
 struct WriteReport {
-  // Largest distance between a position and its float32 rounding as written (model units).
-  // Bounds that are reported for a written file must add this.
+  // Largest distance between a position and its float32 rounding as written (model units), rounded
+  // up. Bounds that are reported for a written file must add this (with_rounding below).
   double max_rounding = 0;
 };
+
+// bound + rounding, rounded up (the sum of two doubles can round half an ulp down).
+inline double with_rounding(double bound, double rounding) { return std::nextafter(bound + rounding, HUGE_VAL); }
 
 // Writes .obj or .ply (binary little-endian) by extension; float32 positions.
 WriteReport write_scene(const std::filesystem::path& file, const Scene& scene);

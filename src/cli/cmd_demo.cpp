@@ -45,7 +45,7 @@ int run_demo(const DemoArgs& args) {
     scene.parts.push_back({"torus", "", Part{}.transform, extract_steps(r.pm, steps)});
     const std::string file = (std::filesystem::path(args.out_dir) / fmt::format("torus_lod{}.obj", level)).string();
     WriteReport written = write_scene(file, scene);
-    const double bound = bound_after(r.pm, steps) + written.max_rounding;
+    const double bound = with_rounding(bound_after(r.pm, steps), written.max_rounding);
     HausdorffResult h = measure_hausdorff(scene.parts[0].mesh, torus, {.sampling = {.samples = 200000}});
     const bool ok = h.hausdorff <= bound;
     all_ok = all_ok && ok;

@@ -64,7 +64,7 @@ void run(const ExtractArgs& args) {
     bound = std::max(bound, bounds[i]);
     triangles += out.parts[i].mesh.triangles.size();
   }
-  bound += written.max_rounding;  // the file holds float32
+  bound = with_rounding(bound, written.max_rounding);  // the file holds float32
   if (args.json) {
     fmt::print("{}\n", nlohmann::ordered_json{{"input", args.input},
                                               {"output", args.output},

@@ -76,7 +76,7 @@ void run(const SimplifyArgs& args) {
   }
   WriteReport written = write_scene(args.output, out);
   // The file holds float32 positions: the rounding is part of the distance to the input.
-  const double bound = r.bound + written.max_rounding;
+  const double bound = with_rounding(r.bound, written.max_rounding);
   // The texture bound likewise: positions and UVs are written as float32.
   double texture_bound = 0, uv_rounding = 0, lipschitz = 0;
   for (size_t k = 0; k < r.parts.size(); ++k) {
@@ -94,7 +94,7 @@ void run(const SimplifyArgs& args) {
       parts.push_back({{"name", scene.parts[k].name},
                        {"input_triangles", scene.parts[k].mesh.triangles.size()},
                        {"triangles", r.parts[k].triangles},
-                       {"bound", r.parts[k].bound + written.max_rounding},
+                       {"bound", with_rounding(r.parts[k].bound, written.max_rounding)},
                        {"stop_reason", stop_reason_name(r.parts[k].stop)}});
     nlohmann::ordered_json j{{"input_triangles", input_triangles}, {"triangles", triangles},
                              {"bound", bound},                     {"bound_relative", relative},

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "boundlod/mesh.h"
 
@@ -26,7 +27,8 @@ struct FloatPoint {
 // The float32 a position is written as, and how far that moves it (accumulated into `max_rounding`).
 inline FloatPoint round_to_float(const Vec3& p, double& max_rounding) {
   FloatPoint f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
-  const double d = length(Vec3{p.x - f.x, p.y - f.y, p.z - f.z});
+  // The differences are exact (Sterbenz); the squares, sums and root round by under 3 ulps.
+  const double d = (1 + 8 * std::numeric_limits<double>::epsilon()) * length(Vec3{p.x - f.x, p.y - f.y, p.z - f.z});
   if (d > max_rounding) max_rounding = d;
   return f;
 }

@@ -2,9 +2,11 @@
 // bounds; each level's bound covers the float32 rounding of the file it will be written to.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "boundlod/error.h"
+#include "boundlod/io.h"
 #include "boundlod/lod.h"
 #include "boundlod/simplify.h"
 #include "boundlod/stats.h"
@@ -17,7 +19,7 @@ double float_rounding(const Mesh& m) {
   double worst = 0;
   for (const Vec3& p : m.positions) {
     const Vec3 f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
-    worst = std::max(worst, length(p - f));
+    worst = std::max(worst, (1 + 8 * std::numeric_limits<double>::epsilon()) * length(p - f));  // rounded up
   }
   return worst;
 }
@@ -38,7 +40,7 @@ LodLevel make_level(const ProgressiveMesh& pm, size_t steps) {
   level.mesh = extract_steps(pm, steps);
   recompute_normals(level.mesh);  // §6: from the level's own faces, keeping its creases
   level.triangles = static_cast<uint32_t>(level.mesh.triangles.size());
-  level.bound = bound_after(pm, steps) + float_rounding(level.mesh);
+  level.bound = with_rounding(bound_after(pm, steps), float_rounding(level.mesh));
   return level;
 }
 
@@ -72,7 +74,7 @@ std::vector<size_t> error_steps(const ProgressiveMesh& pm, std::vector<double> e
                                    [e](const CollapseRecord& c) { return c.bound <= e; });
     size_t k = static_cast<size_t>(it - pm.collapses.begin());
     // The rounding may push it over; step back to an earlier mesh (rarely more than once).
-    while (k > 0 && bound_after(pm, k) + float_rounding(extract_steps(pm, k)) > e) --k;
+    while (k > 0 && with_rounding(bound_after(pm, k), float_rounding(extract_steps(pm, k))) > e) --k;
     if (k == 0 || k > total) continue;
     if (!steps.empty() && pm.triangles_after[k] >= pm.triangles_after[steps.back()]) continue;
     steps.push_back(k);
