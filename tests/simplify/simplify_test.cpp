@@ -105,6 +105,43 @@ TEST(Simplify, GuaranteeHoldsOnRandomRoughStretchedMeshes) {
   }
 }
 
+// Holes punched at random (up to 30 % of the triangles dropped: borders everywhere, ears, pinch
+// vertices that the split cuts and locks), rotated, stretched and noisy (up to half the size),
+// each simplified as far as it goes. Level 0 is the input itself and is not checked: its bound
+// is exactly 0, below the referee's own rounding on a stretched mesh (about 1e-12 of the
+// diagonal).
+TEST(Simplify, GuaranteeHoldsOnRandomMeshesWithHoles) {
+  geom::test::Rng rng(31);
+  int checked = 0;
+  for (int trial = 0; trial < 36; ++trial) {
+    Mesh m = trial % 3 == 0   ? make_sphere(rng.integer(6, 12), rng.integer(8, 16))
+             : trial % 3 == 1 ? make_terrain(rng.integer(6, 14), rng.uniform(0.05, 0.4), rng.next())
+                              : make_wrinkled_torus(rng.integer(8, 14), rng.integer(2, 9), rng.uniform(0, 0.1));
+    const double drop = rng.uniform(0, 0.3);
+    std::vector<Tri> kept;
+    for (const Tri& t : m.triangles)
+      if (rng.uniform() >= drop) kept.push_back(t);
+    m.triangles = kept;
+    m.uvs.clear(), m.uv_triangles.clear();
+    const double amplitude = std::pow(10.0, rng.uniform(-7, -0.3)), angle = rng.uniform(0, 6.28);
+    Vec3 scale{std::pow(10.0, rng.uniform(-2, 2)), std::pow(10.0, rng.uniform(-2, 2)), std::pow(10.0, rng.uniform(-2, 2))};
+    for (Vec3& v : m.positions) {
+      for (int i = 0; i < 3; ++i) v[i] += amplitude * rng.uniform(-1, 1);
+      v = Vec3{v.x * scale.x, v.y * scale.y, v.z * scale.z};
+      v = Vec3{std::cos(angle) * v.x - std::sin(angle) * v.y, std::sin(angle) * v.x + std::cos(angle) * v.y, v.z};
+    }
+    SimplifyResult r = simplify(m, {.heavy_checks = true});
+    for (size_t steps : {r.pm.collapses.size() / 4, r.pm.collapses.size() / 2, r.pm.collapses.size()}) {
+      if (steps == 0) continue;
+      ++checked;
+      HausdorffResult h = measure_hausdorff(extract_steps(r.pm, steps), m, {.sampling = {.samples = test::referee_samples(40000)}});
+      EXPECT_LE(h.hausdorff, bound_after(r.pm, steps)) << "trial " << trial << " after " << steps << " of "
+                                                       << r.pm.collapses.size() << " collapses, drop " << drop;
+    }
+  }
+  EXPECT_GT(checked, 80);  // most meshes do simplify
+}
+
 // Stretched terrain grids: a corner whose one triangle has both border edges is an ear, and
 // sliding the ear's vertex onto the new border edge flattens that triangle. Rounding could let it
 // pass as positively oriented, its 0/0 barycentric coordinates then gave a NaN deviation, and the
