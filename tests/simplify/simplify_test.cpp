@@ -142,6 +142,35 @@ TEST(Simplify, GuaranteeHoldsOnRandomMeshesWithHoles) {
   EXPECT_GT(checked, 80);  // most meshes do simplify
 }
 
+// Non-manifold books (2 to 5 pages on one spine) with a tenth of their faces flipped and some
+// duplicated: the split cuts and locks the junctions (mesh/split.h), and what is simplified
+// must still be within the bound of the input as given.
+TEST(Simplify, GuaranteeHoldsOnRandomNonManifoldBooks) {
+  geom::test::Rng rng(41);
+  for (int trial = 0; trial < 24; ++trial) {
+    Mesh m = make_fins(rng.integer(3, 9), rng.integer(2, 5));
+    std::vector<Tri> tris;
+    for (Tri t : m.triangles) {
+      if (rng.uniform() < 0.1) std::swap(t[1], t[2]);
+      tris.push_back(t);
+      if (rng.uniform() < 0.05) tris.push_back(t);
+    }
+    m.triangles = tris;
+    const double amplitude = std::pow(10.0, rng.uniform(-7, -0.5));
+    Vec3 scale{std::pow(10.0, rng.uniform(-2, 2)), std::pow(10.0, rng.uniform(-2, 2)), std::pow(10.0, rng.uniform(-2, 2))};
+    for (Vec3& v : m.positions) {
+      for (int i = 0; i < 3; ++i) v[i] += amplitude * rng.uniform(-1, 1);
+      v = Vec3{v.x * scale.x, v.y * scale.y, v.z * scale.z};
+    }
+    SimplifyResult r = simplify(m, {.heavy_checks = true});
+    for (size_t steps : {r.pm.collapses.size() / 2, r.pm.collapses.size()}) {
+      if (steps == 0) continue;
+      HausdorffResult h = measure_hausdorff(extract_steps(r.pm, steps), m, {.sampling = {.samples = test::referee_samples(40000)}});
+      EXPECT_LE(h.hausdorff, bound_after(r.pm, steps)) << "trial " << trial << " after " << steps << " collapses";
+    }
+  }
+}
+
 // Stretched terrain grids: a corner whose one triangle has both border edges is an ear, and
 // sliding the ear's vertex onto the new border edge flattens that triangle. Rounding could let it
 // pass as positively oriented, its 0/0 barycentric coordinates then gave a NaN deviation, and the
