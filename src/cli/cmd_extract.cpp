@@ -47,7 +47,9 @@ void run(const ExtractArgs& args) {
                               : static_cast<uint32_t>((uint64_t{args.triangles} * n + total - 1) / total);
       steps = steps_for_triangles(pm, target);
     } else {
-      steps = steps_for_error(pm, error_in_units(parse_error_spec(args.error, "--error"), bbox_diagonal(pm.base)));
+      // The float32 file adds its rounding to the bound: that much of the limit is kept for it.
+      const double limit = error_in_units(parse_error_spec(args.error, "--error"), bbox_diagonal(pm.base));
+      steps = steps_for_error(pm, limit - float32_rounding_reserve(pm.base, limit));
     }
     Part part;
     part.name = p.name;
@@ -65,6 +67,10 @@ void run(const ExtractArgs& args) {
     triangles += out.parts[i].mesh.triangles.size();
   }
   bound = with_rounding(bound, written.max_rounding);  // the file holds float32
+  if (!args.error.empty() && out.parts.size() == 1 &&
+      bound > error_in_units(parse_error_spec(args.error, "--error"), bbox_diagonal(file.parts[0].pm.base)))
+    fmt::print(stderr, "boundlod: warning: {}: the float32 rounding of the positions alone is {}, so the bound {} is above --error {}\n",
+               args.output, rounded_up(written.max_rounding), rounded_up(bound), args.error);
   if (args.json) {
     fmt::print("{}\n", nlohmann::ordered_json{{"input", args.input},
                                               {"output", args.output},

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -38,8 +39,11 @@ void run(const SimplifyArgs& args) {
   const auto input_triangles = static_cast<uint32_t>(all.triangles.size());
   const double diagonal = bbox_diagonal(all);
   SimplifyOptions options;
-  options.max_error = args.error.empty() ? std::numeric_limits<double>::infinity()
-                                         : error_in_units(parse_error_spec(args.error, "--error"), diagonal);
+  const double error_limit = args.error.empty() ? std::numeric_limits<double>::infinity()
+                                                : error_in_units(parse_error_spec(args.error, "--error"), diagonal);
+  // The file's bound adds the float32 rounding of the written positions (below), so the
+  // simplifier keeps that much of the limit in reserve.
+  options.max_error = std::max(0.0, error_limit - float32_rounding_reserve(all, error_limit));
   if (args.triangles) options.target_triangles = args.triangles;
   if (args.ratio > 0) options.target_triangles = static_cast<uint32_t>(std::floor(args.ratio * input_triangles));
   options.strategy = args.strategy == "complete" ? Strategy::Complete : Strategy::Lazy;
@@ -77,6 +81,9 @@ void run(const SimplifyArgs& args) {
   WriteReport written = write_scene(args.output, out);
   // The file holds float32 positions: the rounding is part of the distance to the input.
   const double bound = with_rounding(r.bound, written.max_rounding);
+  if (bound > error_limit)
+    fmt::print(stderr, "boundlod: warning: {}: the float32 rounding of the positions alone is {}, so the bound {} is above --error {}\n",
+               args.output, rounded_up(written.max_rounding), rounded_up(bound), args.error);
   // The texture bound likewise: positions and UVs are written as float32.
   double texture_bound = 0, uv_rounding = 0, lipschitz = 0;
   for (size_t k = 0; k < r.parts.size(); ++k) {

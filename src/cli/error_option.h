@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "boundlod/mesh.h"
+
 namespace boundlod::cli {
 
 struct ErrorSpec {
@@ -15,5 +17,10 @@ ErrorSpec parse_error_spec(const std::string& text, const char* option);
 
 // The limit in model units for a mesh whose bbox diagonal is `diagonal`.
 inline double error_in_units(const ErrorSpec& e, double diagonal) { return e.percent ? e.value / 100 * diagonal : e.value; }
+
+// An upper bound on how far writing float32 moves any vertex of an LOD within `limit` of `mesh`.
+// A file's bound adds its rounding, so a command asked for `limit` simplifies to `limit` minus
+// this (0 when `limit` is infinite).
+double float32_rounding_reserve(const Mesh& mesh, double limit);
 
 }  // namespace boundlod::cli

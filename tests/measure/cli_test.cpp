@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "boundlod/generate.h"
+#include "boundlod/mesh.h"
 #include "support/models.h"
 
 namespace boundlod {
@@ -133,6 +135,40 @@ TEST(CliInput, FileOfDegenerateFacesOnlyIsRefused) {
   // One proper triangle is enough to be a surface.
   std::ofstream(in, std::ios::app) << "f 1 2 3\n";
   EXPECT_EQ(run_cli(dir, "simplify \"" + in + "\" -o \"" + out + "\" --ratio 0.5").exit_code, 0);
+}
+
+// Far from the origin the float32 file moves every vertex by up to 2^-24 of its coordinates,
+// and that is part of the reported bound. `--error E` must still hold for the file: before, the
+// simplifier stopped at E and the rounding came on top of it.
+TEST(CliSimplify, ErrorLimitHoldsForTheFloat32FileFarFromTheOrigin) {
+  auto dir = test::temp_dir();
+  const std::string in = (dir / "far.obj").string(), out = (dir / "far_lod.obj").string();
+  {
+    std::ofstream f(in);
+    f.precision(17);
+    const Mesh torus = make_wrinkled_torus(24);
+    for (const Vec3& v : torus.positions) f << "v " << v.x + 3e4 << ' ' << v.y - 1e4 << ' ' << v.z << '\n';
+    for (const Tri& t : torus.triangles) f << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+  }
+  for (const char* limit : {"1%", "3%"}) {
+    CliRun r = run_cli(dir, "simplify \"" + in + "\" -o \"" + out + "\" --error " + limit + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    const double e = std::stod(limit) / 100 * j["bbox_diagonal"].get<double>();
+    EXPECT_LE(j["bound"].get<double>(), e) << limit;
+    EXPECT_LT(j["triangles"].get<uint32_t>(), j["input_triangles"].get<uint32_t>()) << limit;
+    CliRun m = run_cli(dir, "measure \"" + in + "\" \"" + out + "\" --json");
+    ASSERT_EQ(m.exit_code, 0) << m.out;
+    EXPECT_LE(nlohmann::json::parse(m.out)["hausdorff"].get<double>(), j["bound"].get<double>()) << limit;
+  }
+  // The same through a stored progressive mesh.
+  const std::string pm = (dir / "far.blpm").string();
+  ASSERT_EQ(run_cli(dir, "pm \"" + in + "\" -o \"" + pm + "\" --quiet").exit_code, 0);
+  CliRun x = run_cli(dir, "extract \"" + pm + "\" -o \"" + out + "\" --error 1% --json");
+  ASSERT_EQ(x.exit_code, 0) << x.out;
+  CliRun s = run_cli(dir, "simplify \"" + in + "\" -o \"" + (dir / "unused.obj").string() + "\" --ratio 1 --json");
+  const double e = 0.01 * nlohmann::json::parse(s.out)["bbox_diagonal"].get<double>();
+  EXPECT_LE(nlohmann::json::parse(x.out)["bound"].get<double>(), e);
 }
 
 TEST(CliInfo, BunnyMatchesTheModelsReadme) {
