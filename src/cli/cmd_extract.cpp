@@ -35,7 +35,7 @@ void run(const ExtractArgs& args) {
   uint64_t total = 0;
   for (const PmPart& p : file.parts) total += p.pm.triangles_after.front();
   Scene out;
-  std::vector<double> bounds;
+  std::vector<double> bounds, limits;  // limits: per part, with --error
   for (const PmPart& p : file.parts) {
     const ProgressiveMesh& pm = p.pm;
     size_t steps = 0;
@@ -50,6 +50,7 @@ void run(const ExtractArgs& args) {
       // The float32 file adds its rounding to the bound: that much of the limit is kept for it.
       const double limit = error_in_units(parse_error_spec(args.error, "--error"), bbox_diagonal(pm.base));
       steps = steps_for_error(pm, limit - float32_rounding_reserve(pm.base, limit));
+      limits.push_back(limit);
     }
     Part part;
     part.name = p.name;
@@ -67,8 +68,7 @@ void run(const ExtractArgs& args) {
     triangles += out.parts[i].mesh.triangles.size();
   }
   bound = with_rounding(bound, written.max_rounding);  // the file holds float32
-  if (!args.error.empty() && out.parts.size() == 1 &&
-      bound > error_in_units(parse_error_spec(args.error, "--error"), bbox_diagonal(file.parts[0].pm.base)))
+  if (limits.size() == 1 && bound > limits[0])
     fmt::print(stderr, "boundlod: warning: {}: the float32 rounding of the positions alone is {}, so the bound {} is above --error {}\n",
                args.output, rounded_up(written.max_rounding), rounded_up(bound), args.error);
   if (args.json) {

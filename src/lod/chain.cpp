@@ -2,7 +2,6 @@
 // bounds; each level's bound covers the float32 rounding of the file it will be written to.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include "boundlod/error.h"
@@ -10,17 +9,16 @@
 #include "boundlod/lod.h"
 #include "boundlod/simplify.h"
 #include "boundlod/stats.h"
+#include "io/write_common.h"
 
 namespace boundlod {
 namespace {
 
-// Largest distance between a position and its float32 rounding: what a writer adds to the bound.
+// Largest distance between a position and its float32 rounding, rounded up: what a writer adds
+// to the bound (the writers' own measure, io/write_common.h).
 double float_rounding(const Mesh& m) {
   double worst = 0;
-  for (const Vec3& p : m.positions) {
-    const Vec3 f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
-    worst = std::max(worst, (1 + 8 * std::numeric_limits<double>::epsilon()) * length(p - f));  // rounded up
-  }
+  for (const Vec3& p : m.positions) detail::round_to_float(p, worst);
   return worst;
 }
 
