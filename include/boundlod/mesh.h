@@ -89,4 +89,23 @@ struct Scene {
   std::vector<Material> materials;
 };
 
+// ---- transforms (column-major 4x4, element (row i, column j) at index 4·j + i) ----------------
+
+// Every entry finite and the bottom row 0 0 0 1. Only then does a transform stretch distances by
+// at most a constant (a projective one can stretch them without limit), so only then can a bound
+// in the part's coordinates be carried to the scene's.
+bool is_affine(const std::array<double, 16>& transform);
+
+// A rigorous upper bound, rounded up, of the largest factor by which `transform` can lengthen a
+// distance: |T(a) − T(b)| ≤ stretch · |a − b| for all points a, b. That is the largest singular
+// value of the linear 3x3 part (translation does not matter). Exact when each row and column of
+// the linear part has at most one non-zero (identity: exactly 1, axis scales, flips,
+// permutations); otherwise at most ~1e-9 above the true value and never above the Frobenius
+// norm. Throws UsageError when the transform is not affine (is_affine).
+double transform_stretch(const std::array<double, 16>& transform);
+
+// `stretch` · `distance` rounded up (exactly `distance` when stretch is 1): a distance in a
+// part's coordinates carried to the scene's.
+double stretched(double stretch, double distance);
+
 }  // namespace boundlod

@@ -4,5 +4,6 @@ target_sources(boundlod PRIVATE
   generate.cpp
   split.cpp
   topology_stats.cpp
+  transform.cpp
   weld.cpp
 )

@@ -4,4 +4,5 @@ target_sources(boundlod_tests PRIVATE
   split_test.cpp
   model_stats_test.cpp
   topology_stats_test.cpp
+  transform_test.cpp
 )
