@@ -28,7 +28,9 @@ Scene read_scene(const std::filesystem::path& file, const ReadOptions& options =
 
 struct WriteReport {
   // Largest distance between a position and its float32 rounding as written (model units), rounded
-  // up. Bounds that are reported for a written file must add this (with_rounding below).
+  // up. Bounds that are reported for a written file must add this (with_rounding below). OBJ and
+  // PLY bake a part's transform into the positions, so there it is measured in scene coordinates
+  // (from the exact transformed position, the double evaluation error of the transform included).
   double max_rounding = 0;
 };
 

@@ -33,4 +33,28 @@ inline FloatPoint round_to_float(const Vec3& p, double& max_rounding) {
   return f;
 }
 
+// How far the double evaluation of to_scene(m, p) can be from the exact affine image: a
+// coordinate's largest term goes through one product and three sums, so its error is at most
+// γ4 = 4.4e-16 times the sum of the terms' magnitudes (Higham, Accuracy and Stability §3.1;
+// -ffp-contract=off, so no fused operations). 6e-16 leaves room for rounding this bound itself;
+// 1e-300 covers products that underflow.
+inline double to_scene_error(const std::array<double, 16>& m, const Vec3& p) {
+  double sum = 0;
+  for (size_t r = 0; r < 3; ++r) {
+    const double terms = std::fabs(m[r] * p.x) + std::fabs(m[4 + r] * p.y) + std::fabs(m[8 + r] * p.z) + std::fabs(m[12 + r]);
+    sum += terms * terms;
+  }
+  return 6e-16 * std::sqrt(sum) + 1e-300;
+}
+
+// round_to_float of a baked position: what is accumulated is the distance from the float32
+// written to the exact scene position T(p), so the evaluation error of to_scene is added.
+inline FloatPoint bake_to_float(const std::array<double, 16>& m, const Vec3& p, double& max_rounding) {
+  double rounding = 0;
+  const FloatPoint f = round_to_float(to_scene(m, p), rounding);
+  const double d = std::nextafter(rounding + to_scene_error(m, p), HUGE_VAL);  // the sum rounded up
+  if (d > max_rounding) max_rounding = d;
+  return f;
+}
+
 }  // namespace boundlod::detail

@@ -45,7 +45,7 @@ void write_part(std::FILE* out, const Part& part, Offsets& base, double& max_rou
   if (!part.material.empty()) std::fprintf(out, "usemtl %s\n", part.material.c_str());
   const bool bake = !is_identity(part.transform);
   for (const Vec3& p : m.positions) {
-    const FloatPoint f = round_to_float(bake ? to_scene(part.transform, p) : p, max_rounding);
+    const FloatPoint f = bake ? bake_to_float(part.transform, p, max_rounding) : round_to_float(p, max_rounding);
     write_numbers(out, "v", {f.x, f.y, f.z});
   }
   if (m.has_uvs())

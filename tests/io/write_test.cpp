@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "boundlod/generate.h"
+#include "geom/exact_real.h"
 #include "io_test_util.h"
 
 namespace boundlod::test {
@@ -80,6 +81,34 @@ TEST(WritePly, MaxRoundingIsTheLargestFloatDistance) {
   // Rounded up (it is added to bounds), by a few ulps at most.
   EXPECT_GE(r.max_rounding, expected);
   EXPECT_LE(r.max_rounding, expected * (1 + 1e-14));
+}
+
+// With a transform baked in, max_rounding covers the distance from each float32 written to the
+// exact transformed position (computed exactly here), the double evaluation of the transform too.
+TEST(WriteObjPly, BakedMaxRoundingCoversTheExactTransformedPositions) {
+  using geom::test::ExactReal;
+  const Mesh torus = make_wrinkled_torus(12);
+  Scene s = one_part(torus, "t");
+  s.parts[0].transform = {0.3, 2.9, -0.7, 0, -1.1, 0.2, 2.4, 0, 1.7, -0.4, 0.9, 0, 1e3 / 3, -77.7, 0.1, 1};
+  const auto& m = s.parts[0].transform;
+  for (const char* ext : {".obj", ".ply"}) {
+    const auto path = temp_dir() / (std::string("baked") + ext);
+    const double rounding = write_scene(path, s).max_rounding;
+    const Mesh back = read_scene(path, no_weld()).parts[0].mesh;
+    ASSERT_EQ(back.positions.size(), torus.positions.size());
+    const ExactReal limit = ExactReal(rounding) * ExactReal(rounding);
+    for (size_t i = 0; i < torus.positions.size(); ++i) {
+      const Vec3 p = torus.positions[i];
+      ExactReal squared;
+      for (size_t r = 0; r < 3; ++r) {
+        const ExactReal exact = ExactReal(m[r]) * ExactReal(p.x) + ExactReal(m[4 + r]) * ExactReal(p.y) +
+                                ExactReal(m[8 + r]) * ExactReal(p.z) + ExactReal(m[12 + r]);
+        const ExactReal d = ExactReal(back.positions[i][static_cast<int>(r)]) - exact;
+        squared = squared + d * d;
+      }
+      ASSERT_GE((limit - squared).sign(), 0) << ext << " vertex " << i;
+    }
+  }
 }
 
 TEST(Write, UnwritablePathThrowsAndLeavesNoFile) {
