@@ -19,6 +19,8 @@ namespace boundlod {
 struct PmPart {
   std::string name;
   std::string material;  // Material::name, or empty
+  // Part to scene, column-major (mesh.h); affine. `pm`'s positions and bounds are in the part's
+  // coordinates; `boundlod extract` reports bounds in the scene's (× transform_stretch).
   std::array<double, 16> transform{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   ProgressiveMesh pm;
 };
@@ -27,10 +29,11 @@ struct PmFile {
   std::vector<PmPart> parts;
 };
 
-// Atomic (temporary file + rename). Throws InputError when the file cannot be written.
+// Atomic (temporary file + rename). Throws InputError when the file cannot be written, UsageError
+// when a part's transform is not affine (is_affine in mesh.h).
 void write_pm_file(const std::filesystem::path& file, const PmFile& pm);
 // Validates the magic, version, every size against the file length before allocating, every
-// index, and the checksum; throws InputError("file", "byte N", reason) on any problem.
+// index, the checksum, and that every transform is affine; throws InputError("file", "byte N", reason) on any problem.
 PmFile read_pm_file(const std::filesystem::path& file);
 
 }  // namespace boundlod

@@ -43,6 +43,10 @@ struct SimplifyOptions {
   bool lock_seams = false;
   // With UVs: never let the texture bound (SimplifyResult::texture_bound) exceed this.
   double max_texture_error = std::numeric_limits<double>::infinity();
+  // With UVs: how far writing may move any corner's UV (float32 files). The texture bound then
+  // grows by L times as much (L = SimplifyResult::uv_lipschitz), so that much of
+  // max_texture_error is kept free for it. L is known only inside, hence a distance here.
+  double uv_rounding = 0;
 };
 
 // One edge collapse: `removed` merges into `kept`, which moves to `position`. `bound` is the

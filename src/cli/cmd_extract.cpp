@@ -1,5 +1,6 @@
 // `boundlod extract IN.blpm -o OUT (--triangles N | --error E[%])`: any level of the stored
-// continuum, as .obj or .ply, with its guaranteed bound (float32 rounding included).
+// continuum, as .obj or .ply, with its guaranteed bound (float32 rounding included) in scene
+// units: a part's transform is baked into the file, so its bounds are carried by the stretch.
 #include <fmt/core.h>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "cli/bound_text.h"
 #include "cli/commands.h"
 #include "cli/error_option.h"
+#include "io/write_common.h"
 
 namespace boundlod::cli {
 namespace {
@@ -23,11 +25,38 @@ struct ExtractArgs {
   bool has_triangles = false, json = false, quiet = false;
 };
 
-// Most collapses whose bound is ≤ e (bounds never decrease along the continuum).
-size_t steps_for_error(const ProgressiveMesh& pm, double e) {
+// Most collapses whose bound, carried to the scene, is ≤ e (bounds never decrease along the
+// continuum and `stretched` is monotone). Comparing the stretched bound, rather than dividing e
+// by the stretch, keeps the limit exact in scene units.
+size_t steps_for_error(const ProgressiveMesh& pm, double stretch, double e) {
   auto it = std::partition_point(pm.collapses.begin(), pm.collapses.end(),
-                                 [e](const CollapseRecord& c) { return c.bound <= e; });
+                                 [=](const CollapseRecord& c) { return stretched(stretch, c.bound) <= e; });
   return static_cast<size_t>(it - pm.collapses.begin());
+}
+
+// The base mesh as the file shows it: OBJ and PLY bake the transform into the positions.
+Mesh in_scene(const Mesh& base, const std::array<double, 16>& transform) {
+  Mesh m;
+  m.triangles = base.triangles;
+  for (const Vec3& p : base.positions) m.positions.push_back(detail::to_scene(transform, p));
+  return m;
+}
+
+struct ErrorLimit {
+  double limit;    // scene units
+  double reserve;  // kept for the float32 rounding of the written positions
+};
+
+// --error in scene units, P% of the part's bbox diagonal in the scene (what `boundlod measure`
+// compares), and the rounding the file may add. Identity keeps the part's own numbers.
+ErrorLimit error_limit(const PmPart& p, double stretch, const std::string& text) {
+  const ErrorSpec spec = parse_error_spec(text, "--error");
+  if (detail::is_identity(p.transform)) {
+    const double limit = error_in_units(spec, bbox_diagonal(p.pm.base));
+    return {limit, float32_rounding_reserve(p.pm.base, limit)};
+  }
+  const double limit = error_in_units(spec, bbox_diagonal(in_scene(p.pm.base, p.transform)));
+  return {limit, baked_rounding_reserve(p.pm.base, p.transform, stretch, limit)};
 }
 
 void run(const ExtractArgs& args) {
@@ -38,6 +67,9 @@ void run(const ExtractArgs& args) {
   std::vector<double> bounds, limits;  // limits: per part, with --error
   for (const PmPart& p : file.parts) {
     const ProgressiveMesh& pm = p.pm;
+    // The bounds are in the part's coordinates; the file shows the scene's (read_pm_file checked
+    // that the transform is affine).
+    const double stretch = transform_stretch(p.transform);
     size_t steps = 0;
     if (args.has_triangles) {
       // Several parts share the budget in proportion to their size.
@@ -48,9 +80,9 @@ void run(const ExtractArgs& args) {
       steps = steps_for_triangles(pm, target);
     } else {
       // The float32 file adds its rounding to the bound: that much of the limit is kept for it.
-      const double limit = error_in_units(parse_error_spec(args.error, "--error"), bbox_diagonal(pm.base));
-      steps = steps_for_error(pm, limit - float32_rounding_reserve(pm.base, limit));
-      limits.push_back(limit);
+      const ErrorLimit e = error_limit(p, stretch, args.error);
+      steps = steps_for_error(pm, stretch, e.limit - e.reserve);
+      limits.push_back(e.limit);
     }
     Part part;
     part.name = p.name;
@@ -58,7 +90,7 @@ void run(const ExtractArgs& args) {
     part.transform = p.transform;
     part.mesh = extract_steps(pm, steps);
     out.parts.push_back(std::move(part));
-    bounds.push_back(bound_after(pm, steps));
+    bounds.push_back(stretched(stretch, bound_after(pm, steps)));
   }
   const WriteReport written = write_scene(args.output, out);
   double bound = 0;
@@ -67,7 +99,8 @@ void run(const ExtractArgs& args) {
     bound = std::max(bound, bounds[i]);
     triangles += out.parts[i].mesh.triangles.size();
   }
-  bound = with_rounding(bound, written.max_rounding);  // the file holds float32
+  // The file holds float32; OBJ and PLY measure their rounding in scene coordinates.
+  bound = with_rounding(bound, written.max_rounding);
   if (limits.size() == 1 && bound > limits[0])
     fmt::print(stderr, "boundlod: warning: {}: the float32 rounding of the positions alone is {}, so the bound {} is above --error {}\n",
                args.output, rounded_up(written.max_rounding), rounded_up(bound), args.error);
@@ -92,7 +125,7 @@ void add_extract_command(CLI::App& app, Context& ctx) {
   cmd->add_option("IN", args.input, "Input .blpm file")->required();
   cmd->add_option("-o,--output", args.output, "Output mesh (.obj or .ply)")->required();
   auto* tri = cmd->add_option("--triangles", args.triangles, "Target triangle count (shared by the parts)");
-  auto* err = cmd->add_option("--error", args.error, "Largest bound: model units, or % of each part's bbox diagonal");
+  auto* err = cmd->add_option("--error", args.error, "Largest bound: scene units, or % of each part's bbox diagonal in the scene");
   tri->excludes(err);
   cmd->add_flag("--json", args.json, "Print one JSON object");
   cmd->add_flag("--quiet", args.quiet, "Print nothing");

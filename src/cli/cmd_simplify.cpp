@@ -32,6 +32,17 @@ struct SimplifyArgs {
   int threads = 0;
 };
 
+// An upper bound on how far writing float32 moves any corner's UV in an LOD of `scene`: the
+// LOD's UVs are interpolated inside the input's UV triangles (§6), so within the input's UV bbox,
+// and rounding a coordinate x to float32 moves it by at most 2^-24·|x| (plus half the smallest
+// subnormal float).
+double uv_float32_reserve(const Scene& scene) {
+  double mu = 0, mv = 0;
+  for (const Part& p : scene.parts)
+    for (const Vec2& uv : p.mesh.uvs) mu = std::max(mu, std::fabs(uv.x)), mv = std::max(mv, std::fabs(uv.y));
+  return (1 + 1e-12) * std::sqrt(std::ldexp(mu, -24) * std::ldexp(mu, -24) + std::ldexp(mv, -24) * std::ldexp(mv, -24)) + 1e-45;
+}
+
 void run(const SimplifyArgs& args) {
   Scene scene = read_surface(args.input);
   if (args.weld_parts) scene = weld_touching_parts(scene);
@@ -51,8 +62,15 @@ void run(const SimplifyArgs& args) {
   options.keep_uvs = args.keep_uvs || !args.uv_error.empty();
   options.keep_normals = args.keep_normals;
   options.keep_colors = args.keep_colors;
-  if (!args.uv_error.empty())
-    options.max_texture_error = error_in_units(parse_error_spec(args.uv_error, "--uv-error"), diagonal);
+  const double uv_limit = args.uv_error.empty() ? std::numeric_limits<double>::infinity()
+                                               : error_in_units(parse_error_spec(args.uv_error, "--uv-error"), diagonal);
+  if (!args.uv_error.empty()) {
+    // The file's texture bound adds the rounding of its positions and, through L, of its UVs
+    // (below): the simplifier keeps room for both. An LOD within the texture bound of the input
+    // is within it geometrically too (the box bound is part of the texture bound).
+    options.max_texture_error = std::max(0.0, uv_limit - float32_rounding_reserve(all, uv_limit));
+    options.uv_rounding = uv_float32_reserve(scene);
+  }
   if (args.keep_normals)
     for (Part& p : scene.parts)
       if (args.crease >= 0 || !p.mesh.has_normals()) set_crease_normals(p.mesh, args.crease >= 0 ? args.crease : 60);
@@ -93,7 +111,10 @@ void run(const SimplifyArgs& args) {
       uv_rounding = std::max(uv_rounding, length(Vec2{u.x - static_cast<float>(u.x), u.y - static_cast<float>(u.y)}));
   }
   const bool textured = options.keep_uvs && lipschitz > 0;
-  texture_bound += written.max_rounding + lipschitz * uv_rounding * (1 + 1e-9);
+  texture_bound = with_rounding(texture_bound, written.max_rounding + lipschitz * uv_rounding * (1 + 1e-9));
+  if (textured && texture_bound > uv_limit)
+    fmt::print(stderr, "boundlod: warning: {}: the float32 rounding of the positions and UVs puts the texture bound {} above --uv-error {}\n",
+               args.output, rounded_up(texture_bound), args.uv_error);
   const double relative = diagonal > 0 ? bound / diagonal : 0;
   if (args.json) {
     nlohmann::ordered_json parts = nlohmann::ordered_json::array();
@@ -150,8 +171,8 @@ void add_simplify_command(CLI::App& app, Context& ctx) {
   add_threads_option(cmd, args.threads);
   cmd->add_flag("--json", args.json, "Print one JSON object");
   cmd->callback([&ctx] {
-    if (!args.triangles && args.ratio <= 0 && args.error.empty())
-      throw UsageError("simplify needs --triangles, --ratio or --error");
+    if (!args.triangles && args.ratio <= 0 && args.error.empty() && args.uv_error.empty())
+      throw UsageError("simplify needs --triangles, --ratio, --error or --uv-error");
     const ThreadLimit limit(args.threads);  // simplify_scene limits itself; this covers the rest
     run(args);
     ctx.exit_code = 0;

@@ -23,4 +23,10 @@ inline double error_in_units(const ErrorSpec& e, double diagonal) { return e.per
 // this (0 when `limit` is infinite).
 double float32_rounding_reserve(const Mesh& mesh, double limit);
 
+// The same for a part that OBJ or PLY write with `transform` baked into the positions: the
+// rounding of the scene coordinates (limit in scene units) plus the evaluation error of baking
+// (io/write_common.h). `part_mesh` is in the part's coordinates; `stretch` = transform_stretch.
+double baked_rounding_reserve(const Mesh& part_mesh, const std::array<double, 16>& transform, double stretch,
+                              double limit);
+
 }  // namespace boundlod::cli

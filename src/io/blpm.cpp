@@ -220,7 +220,11 @@ PmPart decode_part(Reader& r, size_t index, uint32_t version) {
   const std::string label = "part " + std::to_string(index);
   part.name = r.text("name bytes");
   part.material = r.text("material bytes");
+  const size_t transform_at = r.offset();
   for (double& v : part.transform) v = r.finite();
+  // Bounds are carried to the scene by the transform's stretch, which only an affine one has.
+  if (!is_affine(part.transform))
+    r.fail(transform_at + 3 * 8, label + ": transform is not affine (its bottom row must be 0 0 0 1)");
   ProgressiveMesh& pm = part.pm;
   const size_t counts_at = r.offset();
   const uint32_t vertices = r.u32(), triangles = r.u32(), origins = r.u32(), collapses = r.u32();
@@ -360,6 +364,10 @@ void write_file_atomically(const std::filesystem::path& file, std::string_view b
 namespace boundlod {
 
 void write_pm_file(const std::filesystem::path& file, const PmFile& pm) {
+  for (size_t i = 0; i < pm.parts.size(); ++i)
+    if (!is_affine(pm.parts[i].transform))
+      throw UsageError(file.string() + ": part " + std::to_string(i) +
+                       ": transform is not affine with finite entries (bottom row 0 0 0 1)");
   detail::write_file_atomically(file, detail::encode_blpm(pm));
 }
 

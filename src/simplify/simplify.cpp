@@ -2,6 +2,7 @@
 #include "boundlod/simplify.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -49,6 +50,10 @@ class Simplifier {
     eval_options_.height = HeightRule::MinIncremental;
     eval_options_.cost_only = true;
     final_options_.height = options.paper_height ? HeightRule::MinIncremental : HeightRule::MinBoxBound;
+    // No limit needs no room (and inf − inf would be NaN, which no comparison refuses).
+    texture_limit_ = options.max_texture_error;
+    if (options.uv_rounding > 0 && std::isfinite(texture_limit_))
+      texture_limit_ -= attrs_.lipschitz() * options.uv_rounding;
   }
 
   SimplifyResult run();  // the progressive mesh without its base (the caller sets it)
@@ -94,6 +99,7 @@ class Simplifier {
   int concurrency_ = 1;
   uint64_t evaluations_ = 0, final_evaluations_ = 0;
   double bound_ = 0, texture_bound_ = 0;
+  double texture_limit_ = 0;  // max_texture_error less the room kept for the UVs' rounding
   AttributeState attrs_;  // §6: per-corner attributes and seams (src/simplify/attributes.h)
 };
 
@@ -292,7 +298,7 @@ SimplifyResult Simplifier::run() {
       result.stop = StopReason::ErrorLimit;
       break;
     }
-    if (attrs_.has_uvs() && std::max(texture_bound_, ev.texture_bound) > options_.max_texture_error) {
+    if (attrs_.has_uvs() && std::max(texture_bound_, ev.texture_bound) > texture_limit_) {
       // The queue is ordered by the geometric bound, so this edge alone is skipped (until a
       // collapse nearby marks it again) rather than ending the run.
       cost_[h] = std::numeric_limits<double>::infinity();

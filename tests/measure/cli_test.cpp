@@ -171,6 +171,39 @@ TEST(CliSimplify, ErrorLimitHoldsForTheFloat32FileFarFromTheOrigin) {
   EXPECT_LE(nlohmann::json::parse(x.out)["bound"].get<double>(), e);
 }
 
+// The texture bound of the written file adds the float32 rounding of its positions and, through
+// the UV map's Lipschitz constant L, of its UVs. With UVs far from 0 the latter is visible, and
+// `--uv-error` must still hold for what is written (the simplifier keeps room for it).
+TEST(CliSimplify, UvErrorLimitHoldsForTheFloat32File) {
+  auto dir = test::temp_dir();
+  const std::string in = (dir / "uv.obj").string(), out = (dir / "uv_lod.obj").string();
+  const Mesh torus = make_wrinkled_torus(32);
+  ASSERT_TRUE(torus.has_uvs());
+  {
+    std::ofstream f(in);
+    f.precision(17);
+    for (const Vec3& v : torus.positions) f << "v " << v.x << ' ' << v.y << ' ' << v.z << '\n';
+    // A UV offset by whole repeats is the same texture; float32 keeps 2^-24 of 2e3 (1e-4) there.
+    for (const Vec2& t : torus.uvs) f << "vt " << t.x + 2000 << ' ' << t.y - 1000 << '\n';
+    for (size_t i = 0; i < torus.triangles.size(); ++i) {
+      f << 'f';
+      for (int k = 0; k < 3; ++k) f << ' ' << torus.triangles[i][k] + 1 << '/' << torus.uv_triangles[i][k] + 1;
+      f << '\n';
+    }
+  }
+  int below_input = 0;
+  for (const char* limit : {"0.5%", "1%", "2%", "4%"}) {
+    CliRun r = run_cli(dir, "simplify \"" + in + "\" -o \"" + out + "\" --uv-error " + limit + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+    ASSERT_TRUE(j["texture_bound"].is_number()) << r.out;
+    const double e = std::stod(limit) / 100 * j["bbox_diagonal"].get<double>();
+    EXPECT_LE(j["texture_bound"].get<double>(), e) << limit;
+    below_input += j["triangles"].get<uint32_t>() < j["input_triangles"].get<uint32_t>();
+  }
+  EXPECT_GE(below_input, 3);  // the limits leave room to simplify
+}
+
 TEST(CliInfo, BunnyMatchesTheModelsReadme) {
   BOUNDLOD_REQUIRE_MODEL(bunny, "stanford-bunny.obj");
   auto dir = test::temp_dir();
