@@ -9,6 +9,10 @@
 // level's positions (files store float32). From the bound and a view (field of view, viewport
 // height, pixel tolerance) each level gets the distance from which it may replace the finer
 // levels without moving the silhouette by more than the tolerance (see docs/lod.md).
+//
+// Units: a chain knows only its mesh, so every LodChain / LodLevel figure is in the part's own
+// coordinates. A LodPart's transform can stretch distances by up to transform_stretch (mesh.h);
+// write_lod_glb writes the bounds, switching distances and coverages in scene units (below).
 #pragma once
 
 #include <array>
@@ -112,12 +116,20 @@ struct LodScene {
 // are not in the scene) and extras.MSFT_screencoverage; every level's node has extras with its
 // bound, switching distance and the view they assume. Vertex-cache optimised indices, float32
 // positions, area-weighted normals, UVs and an embedded base-colour texture when present.
-// Atomic (temporary file + rename). max_rounding is the largest rounding actually written, which
-// the levels' bounds already include.
+// Atomic (temporary file + rename). max_rounding is the largest rounding actually written (part
+// coordinates, before the node matrix), which the levels' bounds already include.
+// With a transform, the extras' bound, switch_distance, screen_coverage and MSFT_screencoverage are
+// in scene units: the level's bound × transform_stretch (rounded up), and the distance and coverage
+// recomputed for the part's sphere grown by the same factor. sphere_center and sphere_radius stay in
+// the node's coordinates (a viewer moves them with the node), bound_relative is relative to the
+// part's own diagonal. Throws UsageError for a transform that is not affine.
 WriteReport write_lod_glb(const std::filesystem::path& file, const LodScene& scene);
 
 // One file per level with write_scene: `out.obj` → out_lod0.obj, out_lod1.obj … (returns the
 // paths). Level k of every part goes into file k; parts with fewer levels repeat their last one.
+// These formats bake a transform into the positions, so with a non-identity transform a level's
+// bound for the file is stretched(transform_stretch, bound_after(pm, steps)) plus the rounding
+// write_scene reports, not LodLevel::bound (which holds the part-coordinate rounding).
 std::vector<std::filesystem::path> write_lod_levels(const std::filesystem::path& file, const LodScene& scene);
 
 // The report plot (the paper's Figures 10–12): guaranteed bound (and `measured`, dashed, when

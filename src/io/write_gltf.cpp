@@ -230,15 +230,35 @@ class GlbBuilder {
 Value number(double v) { return Value(v); }
 Value integer(uint64_t v) { return Value(static_cast<double>(v)); }
 
-// What a viewer needs to choose its own switching policy.
-Value level_extras(const LodChain& chain, const LodLevel& level) {
+// A level's figures in scene units. The chain is built in the part's coordinates; the node matrix
+// moves the level's float32 positions into the scene, where a distance grows by at most the
+// stretch. The bound already holds the rounding of those positions, so stretching it covers the
+// file. The part's sphere grows the same way (radius × stretch about the moved centre), which
+// gives the switching distance and the coverage for the scene.
+struct SceneLevel {
+  double bound, switch_distance, screen_coverage;
+};
+
+SceneLevel in_scene(const LodChain& chain, const LodLevel& level, double stretch) {
+  if (stretch == 1) return {level.bound, level.switch_distance, level.screen_coverage};
+  const double bound = stretched(stretch, level.bound);
+  if (level.index == 0) return {bound, 0, level.screen_coverage};  // the input is used from distance 0
+  const double radius = stretched(stretch, chain.sphere.radius);
+  const double distance = switch_distance(bound, radius, chain.view);
+  return {bound, distance, screen_coverage(distance, radius, chain.view)};
+}
+
+// What a viewer needs to choose its own switching policy. bound, switch_distance and
+// screen_coverage are in scene units; the sphere is in the node's own coordinates (a viewer
+// moves it with the node's matrix), and bound_relative is relative to the part's own diagonal.
+Value level_extras(const LodChain& chain, const LodLevel& level, const SceneLevel& scene) {
   Value::Object o;
   o["boundlod_level"] = Value(static_cast<int>(level.index));
   o["triangles"] = integer(level.triangles);
-  o["bound"] = number(level.bound);
+  o["bound"] = number(scene.bound);
   o["bound_relative"] = number(level.bound_relative);
-  o["switch_distance"] = number(level.switch_distance);
-  if (std::isfinite(level.screen_coverage)) o["screen_coverage"] = number(level.screen_coverage);
+  o["switch_distance"] = number(scene.switch_distance);
+  if (std::isfinite(scene.screen_coverage)) o["screen_coverage"] = number(scene.screen_coverage);
   o["pixels"] = number(chain.view.pixels);
   o["fov_degrees"] = number(chain.view.fov_degrees);
   o["height_pixels"] = number(chain.view.height_pixels);
@@ -260,14 +280,17 @@ WriteReport write_lod_glb(const std::filesystem::path& file, const LodScene& sce
     // glTF accessors need at least one element: a part without triangles is left out.
     if (chain.levels.empty() || chain.levels[0].triangles == 0) continue;
     std::vector<int> nodes;
+    const double stretch = transform_stretch(part.transform);
+    std::vector<SceneLevel> scene_levels;
     for (const LodLevel& level : chain.levels) {
+      scene_levels.push_back(in_scene(chain, level, stretch));
       const Vertices v = build_vertices(level.mesh, report.max_rounding);
       const std::string name = (part.name.empty() ? "part" : part.name) + "_lod" + std::to_string(level.index);
       const int material = b.material(scene, part.material, level.mesh.has_uvs());
       tinygltf::Node node;
       node.name = name;
-      node.mesh = b.mesh(name, v, material, level_extras(chain, level));
-      node.extras = level_extras(chain, level);
+      node.mesh = b.mesh(name, v, material, level_extras(chain, level, scene_levels.back()));
+      node.extras = level_extras(chain, level, scene_levels.back());
       if (!detail::is_identity(part.transform)) node.matrix.assign(part.transform.begin(), part.transform.end());
       b.model().nodes.push_back(node);
       nodes.push_back(static_cast<int>(b.model().nodes.size() - 1));
@@ -279,7 +302,7 @@ WriteReport write_lod_glb(const std::filesystem::path& file, const LodScene& sce
       // MSFT_lod: one value per level; level i is drawn while coverage ≥ value i (and below value
       // i − 1). Value i is where level i + 1 takes over; the last is 0, so the coarsest level is
       // never culled.
-      for (size_t i = 1; i < chain.levels.size(); ++i) coverage.push_back(number(chain.levels[i].screen_coverage));
+      for (size_t i = 1; i < chain.levels.size(); ++i) coverage.push_back(number(scene_levels[i].screen_coverage));
       coverage.push_back(number(0));
       Value::Object lod;
       lod["ids"] = Value(std::move(ids));

@@ -5,6 +5,7 @@
 // the real command or writer, reads the file back and measures it against the input scene with the
 // independent referee (measure.h), never with the simplifier's own numbers.
 #include <gtest/gtest.h>
+#include <tiny_gltf.h>
 
 #include <sys/wait.h>
 
@@ -166,6 +167,65 @@ TEST(ExtractInSceneUnits, ProjectiveTransformIsRefused) {
   const CliRun r = run_cli(dir, "extract \"" + (dir / "p.blpm").string() + "\" -o x.obj --triangles 10");
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_NE(r.out.find("affine"), std::string::npos) << r.out;
+}
+
+// ---- the LOD chain's GLB: the node matrix puts the part in the scene ---------------------------
+
+template <class T>
+std::vector<T> read_accessor(const tinygltf::Model& m, int index, int width) {
+  const tinygltf::Accessor& a = m.accessors[static_cast<size_t>(index)];
+  const tinygltf::BufferView& v = m.bufferViews[static_cast<size_t>(a.bufferView)];
+  const auto* base = m.buffers[static_cast<size_t>(v.buffer)].data.data() + v.byteOffset + a.byteOffset;
+  std::vector<T> out(a.count * static_cast<size_t>(width));
+  std::memcpy(out.data(), base, out.size() * sizeof(T));
+  return out;
+}
+
+// A level node as the viewer shows it: float32 positions, the node's matrix applied.
+Mesh node_in_scene(const tinygltf::Model& model, const tinygltf::Node& node) {
+  const tinygltf::Primitive& prim = model.meshes[static_cast<size_t>(node.mesh)].primitives[0];
+  const auto pos = read_accessor<float>(model, prim.attributes.at("POSITION"), 3);
+  std::vector<uint32_t> idx;
+  if (model.accessors[static_cast<size_t>(prim.indices)].componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+    const auto s = read_accessor<uint16_t>(model, prim.indices, 1);
+    idx.assign(s.begin(), s.end());
+  } else {
+    idx = read_accessor<uint32_t>(model, prim.indices, 1);
+  }
+  Scene s;
+  Part part;
+  if (node.matrix.size() == 16) std::copy(node.matrix.begin(), node.matrix.end(), part.transform.begin());
+  for (size_t i = 0; i < pos.size(); i += 3) part.mesh.positions.push_back({pos[i], pos[i + 1], pos[i + 2]});
+  for (size_t i = 0; i < idx.size(); i += 3) part.mesh.triangles.push_back({idx[i], idx[i + 1], idx[i + 2]});
+  s.parts.push_back(std::move(part));
+  return merge_parts(s);
+}
+
+TEST(LodGlbInSceneUnits, LevelBoundsAndSwitchDistancesAreInSceneUnits) {
+  const auto& t = test::simplified_torus(16);
+  for (const Transform& transform : {kScale3, rotated_stretched_moved()}) {
+    const auto dir = test::temp_dir();
+    LodScene scene;
+    scene.parts.push_back({"torus", "", transform, build_lod_chain(t.mesh, t.pm, {.min_triangles = 16})});
+    write_lod_glb(dir / "t.glb", scene);
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model model;
+    std::string err, warn;
+    ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, (dir / "t.glb").string())) << err;
+    const Mesh input = in_scene(t.mesh, transform);
+    const double stretch = transform_stretch(transform);
+    ASSERT_GE(model.nodes.size(), 3u);
+    for (const tinygltf::Node& node : model.nodes) {
+      const double bound = node.extras.Get("bound").GetNumberAsDouble();
+      EXPECT_LE(measured(node_in_scene(model, node), input), bound + 1e-12) << node.name;
+      // The distance from which the level's bound projects to ≤ 1 pixel on the scene's sphere.
+      const ViewParams view{};
+      const double radius = stretch * node.extras.Get("sphere_radius").GetNumberAsDouble();
+      if (node.extras.Get("boundlod_level").GetNumberAsInt() == 0) continue;
+      const double distance = node.extras.Get("switch_distance").GetNumberAsDouble();
+      EXPECT_LE(projected_pixels(bound, distance, radius, view), view.pixels * (1 + 1e-12)) << node.name;
+    }
+  }
 }
 
 }  // namespace
