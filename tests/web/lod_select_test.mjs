@@ -10,7 +10,7 @@ import { pathToFileURL } from "node:url";
 const web = process.argv[2];
 if (!web) throw new Error("usage: node lod_select_test.mjs WEB_DIR");
 const THREE = await import(pathToFileURL(path.join(web, "node_modules/three/build/three.module.js")));
-const { projectedPixels, selectLevel, allowedBound } = await import(pathToFileURL(path.join(web, "viewer/lod_select.js")));
+const { projectedPixels, selectLevel, allowedBound, matrixStretch } = await import(pathToFileURL(path.join(web, "viewer/lod_select.js")));
 
 // A small deterministic generator (mulberry32), so a failure can be replayed.
 function rng(seed) {
@@ -142,4 +142,42 @@ test("a hand-made case: bound 1 at depth 500 spans 1 pixel of 1000 at 90 degrees
   assert.equal(selectLevel(levels, { ...view, pixels: 2 }), 2);
   assert.equal(selectLevel(levels, { ...view, distance: 500 }), 0);
   assert.equal(selectLevel(levels, { ...view, distance: 1001.5 }), 2);
+});
+
+// The largest singular value from below: the best of many unit vectors, refined by power
+// iteration on MᵀM (each step can only raise |Mv| for the unit v it ends on).
+function stretchFromBelow(m, r) {
+  let best = 0;
+  for (let k = 0; k < 200; ++k) {
+    let v = new THREE.Vector3(r() - 0.5, r() - 0.5, r() - 0.5).normalize();
+    for (let it = 0; it < 30; ++it) {
+      const w = v.clone().applyMatrix3(new THREE.Matrix3().setFromMatrix4(m));
+      best = Math.max(best, w.length());
+      v = w.applyMatrix3(new THREE.Matrix3().setFromMatrix4(m).transpose()).normalize();
+    }
+  }
+  return best;
+}
+
+test("matrixStretch bounds the sphere's growth under rotation, scale, shear and translation", () => {
+  const r = rng(20261217);
+  let shearBelow = 0;
+  for (let k = 0; k < 2000; ++k) {
+    const q = new THREE.Quaternion(r() - 0.5, r() - 0.5, r() - 0.5, r() - 0.5).normalize();
+    const s = new THREE.Vector3(logUniform(r, 1e-3, 1e3), logUniform(r, 1e-3, 1e3), logUniform(r, 1e-3, 1e3));
+    const m = new THREE.Matrix4().compose(new THREE.Vector3(r() * 100, -r() * 100, r()), q, s);
+    // Without shear the longest column is exact, and so is matrixStretch (to rounding).
+    const exact = m.getMaxScaleOnAxis();
+    const st = matrixStretch(m.elements);
+    assert.ok(st >= exact && st <= exact * (1 + 1e-9), `case ${k}: ${st} against ${exact}`);
+    // With a shear in front it is an upper bound, within 3^(1/4) (‖A‖∞ ≤ √3·‖A‖₂ for A = MᵀM).
+    const sh = new THREE.Matrix4().makeShear(r() * 4 - 2, r() * 4 - 2, r() * 4 - 2, r() * 4 - 2, r() * 4 - 2, r() * 4 - 2);
+    const sheared = m.clone().multiply(sh);
+    const below = stretchFromBelow(sheared, r);
+    assert.ok(matrixStretch(sheared.elements) >= below, `case ${k}: sheared`);
+    assert.ok(matrixStretch(sheared.elements) <= 1.3161 * below, `case ${k}: sheared, within 3^(1/4)`);
+    shearBelow += sheared.getMaxScaleOnAxis() < below * (1 - 1e-6);
+  }
+  // The rule it replaces is not an upper bound under shear.
+  assert.ok(shearBelow > 100, `longest column below the singular value in ${shearBelow} cases`);
 });

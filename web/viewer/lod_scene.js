@@ -5,7 +5,7 @@
 import * as THREE from "three";
 import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
 
-import { selectLevel } from "./lod_select.js";
+import { matrixStretch, selectLevel } from "./lod_select.js";
 
 // One colour per level for the wireframe mode (the paper's lion: each part coloured by the level
 // it is drawing). Level 0 (the input) white, then hues far enough apart to tell neighbours apart.
@@ -113,7 +113,7 @@ export function updateInstance(instance, camera, frustum, heightPixels, pixels) 
   for (const sw of instance.switches) {
     const node = sw.meshes[0];
     scratch.set(scratch.center.copy(sw.part.center).applyMatrix4(node.matrixWorld),
-                sw.part.radius * node.matrixWorld.getMaxScaleOnAxis());
+                sw.part.radius * matrixStretch(node.matrixWorld.elements));
     const view = {
       distance: camera.position.distanceTo(scratch.center),
       radius: scratch.radius,

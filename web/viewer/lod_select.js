@@ -38,3 +38,21 @@ export function selectLevel(levels, view) {
   }
   return best;
 }
+
+// An upper bound of how far a node's matrix (three.js Matrix4.elements: column-major 4x4, affine)
+// stretches a length, for the bounding sphere's radius: the square root of the largest absolute
+// row sum of MᵀM, M the linear 3x3 part. Any induced norm bounds the spectral radius, so this is
+// at least M's largest singular value; it equals it when the columns are orthogonal (rotations
+// with per-axis scales). three.js's getMaxScaleOnAxis (the longest column) is exact there too, but
+// under a shear it is below the singular value, and a sphere shrunk that way lets a level that is
+// too coarse be drawn. The factor covers the rounding of the nine dot products.
+export function matrixStretch(e) {
+  const c = [0, 1, 2].map((j) => [e[4 * j], e[4 * j + 1], e[4 * j + 2]]);
+  let worst = 0;
+  for (let i = 0; i < 3; ++i) {
+    let sum = 0;
+    for (let j = 0; j < 3; ++j) sum += Math.abs(c[i][0] * c[j][0] + c[i][1] * c[j][1] + c[i][2] * c[j][2]);
+    worst = Math.max(worst, sum);
+  }
+  return Math.sqrt(worst) * (1 + 1e-12);
+}
