@@ -152,6 +152,36 @@ TEST(BoundingSphere, HoldsEveryUsedVertex) {
 
 // The guarantee, checked by the referee: every level of the chain, as written (float32), is
 // within its bound of the input.
+// Far from the origin the float32 rounding is a sizeable part of each requested bound. Every
+// level still keeps within its bound, rounding included, and stops only where the next collapse,
+// with the rounding of any position of the continuum, would pass it.
+TEST(LodChain, ErrorsHoldFarFromTheOriginWithTheRoundingOfTheFile) {
+  Mesh far = make_wrinkled_torus(24);
+  for (Vec3& p : far.positions) p = p + Vec3{3e4, -1e4, 2e4};
+  const ProgressiveMesh pm = simplify(far).pm;
+  auto rounding = [](Vec3 p) {
+    return length(Vec3{p.x - static_cast<float>(p.x), p.y - static_cast<float>(p.y), p.z - static_cast<float>(p.z)});
+  };
+  double continuum = 0;
+  for (const Vec3& p : pm.base.positions) continuum = std::max(continuum, rounding(p));
+  for (const CollapseRecord& c : pm.collapses) continuum = std::max(continuum, rounding(c.position));
+  const double diag = build_lod_chain(far, pm, {.levels = 1}).bbox_diagonal;
+  ASSERT_GT(continuum, 1e-4 * diag);  // the case this test is about
+  const std::vector<double> errors{0.005 * diag, 0.01 * diag, 0.03 * diag};
+  const LodChain chain = build_lod_chain(far, pm, {.errors = errors});
+  ASSERT_EQ(chain.levels.size(), 4u);
+  HausdorffOptions ho;
+  ho.sampling.samples = 100000;
+  for (size_t i = 1; i < chain.levels.size(); ++i) {
+    const LodLevel& l = chain.levels[i];
+    EXPECT_LE(l.bound, errors[i - 1]) << "level " << i;
+    if (l.steps < pm.collapses.size()) {
+      EXPECT_GT(bound_after(pm, l.steps + 1) + continuum, errors[i - 1]) << "level " << i;
+    }
+    EXPECT_LE(measure_hausdorff(test::rounded_to_float(l.mesh), far, ho).hausdorff, l.bound) << "level " << i;
+  }
+}
+
 TEST(LodChain, MeasuredHausdorffIsWithinTheBoundOnEveryLevel) {
   const auto& t = simplified_torus(24);
   const LodChain chain = build_lod_chain(t.mesh, t.pm, {.min_triangles = 16});
