@@ -8,6 +8,7 @@
 
 #include "boundlod/error.h"
 #include "boundlod/io.h"
+#include "boundlod/lod.h"
 #include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
 #include "boundlod/stats.h"
@@ -42,34 +43,48 @@ Mesh in_scene(const Mesh& base, const std::array<double, 16>& transform) {
   return m;
 }
 
-struct ErrorLimit {
-  double limit;    // scene units
-  double reserve;  // kept for the float32 rounding of the written positions
-};
-
 // --error in scene units, P% of the part's bbox diagonal in the scene (what `boundlod measure`
-// compares), and the rounding the file may add. Identity keeps the part's own numbers.
-ErrorLimit error_limit(const PmPart& p, double stretch, const std::string& text) {
+// compares). Identity keeps the part's own numbers.
+double error_limit(const PmPart& p, const std::string& text) {
   const ErrorSpec spec = parse_error_spec(text, "--error");
-  if (detail::is_identity(p.transform)) {
-    const double limit = error_in_units(spec, bbox_diagonal(p.pm.base));
-    return {limit, float32_rounding_reserve(p.pm.base, limit)};
-  }
-  const double limit = error_in_units(spec, bbox_diagonal(in_scene(p.pm.base, p.transform)));
-  return {limit, baked_rounding_reserve(p.pm.base, p.transform, stretch, limit)};
+  return error_in_units(spec, bbox_diagonal(detail::is_identity(p.transform) ? p.pm.base : in_scene(p.pm.base, p.transform)));
+}
+
+// An upper bound, known before writing, of the float32 rounding the file adds to a part's bound:
+// without a transform the continuum's own (lod.h, as `lod` uses); OBJ and PLY bake a transform,
+// and for the baked coordinates a reserve stands in (cli/error_option.h).
+double part_rounding(const PmPart& p, double stretch, double limit) {
+  if (detail::is_identity(p.transform)) return continuum_rounding(p.pm);
+  return baked_rounding_reserve(p.pm.base, p.transform, stretch, limit);
+}
+
+// The most collapses whose bound, in scene units, keeps within `limit` with `rounding` added.
+size_t steps_for_limit(const PmPart& p, double stretch, double limit, double rounding) {
+  if (detail::is_identity(p.transform)) return steps_within_written(p.pm, limit, rounding);
+  return steps_for_error(p.pm, stretch, limit - rounding);
 }
 
 void run(const ExtractArgs& args) {
   const PmFile file = read_pm_file(args.input);
   uint64_t total = 0;
   for (const PmPart& p : file.parts) total += p.pm.triangles_after.front();
+  // The bounds are in each part's coordinates; the file shows the scene's (read_pm_file checked
+  // that the transforms are affine).
+  std::vector<double> stretch, limits;  // limits: per part, with --error
+  for (const PmPart& p : file.parts) stretch.push_back(transform_stretch(p.transform));
+  // One file holds every part, and its bound is the largest part bound plus the largest rounding:
+  // with --error each part keeps room for the rounding of all of them.
+  double rounding = 0;
+  if (!args.has_triangles)
+    for (size_t i = 0; i < file.parts.size(); ++i) {
+      limits.push_back(error_limit(file.parts[i], args.error));
+      rounding = std::max(rounding, part_rounding(file.parts[i], stretch[i], limits[i]));
+    }
   Scene out;
-  std::vector<double> bounds, limits;  // limits: per part, with --error
-  for (const PmPart& p : file.parts) {
+  std::vector<double> bounds;
+  for (size_t i = 0; i < file.parts.size(); ++i) {
+    const PmPart& p = file.parts[i];
     const ProgressiveMesh& pm = p.pm;
-    // The bounds are in the part's coordinates; the file shows the scene's (read_pm_file checked
-    // that the transform is affine).
-    const double stretch = transform_stretch(p.transform);
     size_t steps = 0;
     if (args.has_triangles) {
       // Several parts share the budget in proportion to their size.
@@ -79,10 +94,7 @@ void run(const ExtractArgs& args) {
                               : static_cast<uint32_t>((uint64_t{args.triangles} * n + total - 1) / total);
       steps = steps_for_triangles(pm, target);
     } else {
-      // The float32 file adds its rounding to the bound: that much of the limit is kept for it.
-      const ErrorLimit e = error_limit(p, stretch, args.error);
-      steps = steps_for_error(pm, stretch, e.limit - e.reserve);
-      limits.push_back(e.limit);
+      steps = steps_for_limit(p, stretch[i], limits[i], rounding);
     }
     Part part;
     part.name = p.name;
@@ -90,7 +102,7 @@ void run(const ExtractArgs& args) {
     part.transform = p.transform;
     part.mesh = extract_steps(pm, steps);
     out.parts.push_back(std::move(part));
-    bounds.push_back(stretched(stretch, bound_after(pm, steps)));
+    bounds.push_back(stretched(stretch[i], bound_after(pm, steps)));
   }
   const WriteReport written = write_scene(args.output, out);
   double bound = 0;

@@ -10,6 +10,7 @@
 
 #include "boundlod/error.h"
 #include "boundlod/io.h"
+#include "boundlod/lod.h"
 #include "boundlod/measure.h"
 #include "boundlod/simplify.h"
 #include "boundlod/stats.h"
@@ -43,6 +44,27 @@ double uv_float32_reserve(const Scene& scene) {
   return (1 + 1e-12) * std::sqrt(std::ldexp(mu, -24) * std::ldexp(mu, -24) + std::ldexp(mv, -24) * std::ldexp(mv, -24)) + 1e-45;
 }
 
+// With --error: the float32 file adds its rounding to the bound, so the collapses after the last
+// one whose bound keeps within the limit with `rounding` (lod.h's continuum_rounding, as `lod`
+// does) are dropped; the part then stopped at the error limit.
+void step_back_for_rounding(SimplifyResult& part, double limit, double rounding) {
+  if (!std::isfinite(limit)) return;
+  ProgressiveMesh& pm = part.pm;
+  const size_t steps = steps_within_written(pm, limit, rounding);
+  if (steps == pm.collapses.size()) return;
+  pm.collapses.resize(steps);
+  pm.triangles_after.resize(steps + 1);
+  if (!pm.corner_begin.empty()) {
+    pm.corner_updates.resize(pm.corner_begin[steps]);
+    pm.corner_begin.resize(steps + 1);
+  }
+  part.triangles = pm.triangles_after.back();
+  part.collapses = steps;
+  part.bound = bound_after(pm, steps);
+  part.texture_bound = texture_bound_after(pm, steps);
+  part.stop = StopReason::ErrorLimit;
+}
+
 void run(const SimplifyArgs& args) {
   Scene scene = read_surface(args.input);
   if (args.weld_parts) scene = weld_touching_parts(scene);
@@ -52,9 +74,9 @@ void run(const SimplifyArgs& args) {
   SimplifyOptions options;
   const double error_limit = args.error.empty() ? std::numeric_limits<double>::infinity()
                                                 : error_in_units(parse_error_spec(args.error, "--error"), diagonal);
-  // The file's bound adds the float32 rounding of the written positions (below), so the
-  // simplifier keeps that much of the limit in reserve.
-  options.max_error = std::max(0.0, error_limit - float32_rounding_reserve(all, error_limit));
+  // The file's bound adds the float32 rounding of the written positions: the result steps back
+  // below for it.
+  options.max_error = error_limit;
   if (args.triangles) options.target_triangles = args.triangles;
   if (args.ratio > 0) options.target_triangles = static_cast<uint32_t>(std::floor(args.ratio * input_triangles));
   options.strategy = args.strategy == "complete" ? Strategy::Complete : Strategy::Lazy;
@@ -84,6 +106,15 @@ void run(const SimplifyArgs& args) {
   uint32_t triangles = 0;
   uint64_t evaluations = 0, collapses = 0;
   StopReason stop = StopReason::TargetTriangles;
+  // One file holds every part, and its bound is the largest part bound plus the largest rounding:
+  // each part keeps room for the rounding of all of them.
+  double rounding = 0;
+  for (const SimplifyResult& part : r.parts) rounding = std::max(rounding, continuum_rounding(part.pm));
+  r.bound = 0;
+  for (SimplifyResult& part : r.parts) {
+    step_back_for_rounding(part, error_limit, rounding);
+    r.bound = std::max(r.bound, part.bound);
+  }
   for (size_t k = 0; k < scene.parts.size(); ++k) {
     Part part = scene.parts[k];
     part.mesh = extract_steps(r.parts[k].pm, r.parts[k].pm.collapses.size());

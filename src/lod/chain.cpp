@@ -22,15 +22,6 @@ double float_rounding(const Mesh& m) {
   return worst;
 }
 
-// At least float_rounding of every mesh of the continuum: each of their positions is a base
-// position or a collapse's new position.
-double continuum_rounding(const ProgressiveMesh& pm) {
-  double worst = 0;
-  for (const Vec3& p : pm.base.positions) detail::round_to_float(p, worst);
-  for (const CollapseRecord& c : pm.collapses) detail::round_to_float(c.position, worst);
-  return worst;
-}
-
 void check_options(const LodOptions& o) {
   const ViewParams& v = o.view;
   if (!(v.pixels > 0) || !std::isfinite(v.pixels)) throw UsageError("the pixel tolerance must be > 0");
@@ -75,16 +66,9 @@ std::vector<size_t> error_steps(const ProgressiveMesh& pm, std::vector<double> e
   std::sort(errors.begin(), errors.end());
   std::vector<size_t> steps;
   const size_t total = pm.collapses.size();
-  // The file adds its rounding to the bound. Stepping back one collapse at a time while the
-  // extracted mesh's own rounding pushed it over cost one extraction per step: far from the
-  // origin, where the rounding is a sizeable part of e, thousands of them (an 80 k torus at
-  // 3e4: 3.4 s of chain after a 2.7 s simplification). One bound for the whole continuum instead.
   const double rounding = continuum_rounding(pm);
   for (double e : errors) {
-    // Bounds are non-decreasing in k, and so is with_rounding: the first k over e, minus one.
-    auto it = std::partition_point(pm.collapses.begin(), pm.collapses.end(),
-                                   [=](const CollapseRecord& c) { return with_rounding(c.bound, rounding) <= e; });
-    const size_t k = static_cast<size_t>(it - pm.collapses.begin());
+    const size_t k = steps_within_written(pm, e, rounding);
     if (k == 0 || k > total) continue;
     if (!steps.empty() && pm.triangles_after[k] >= pm.triangles_after[steps.back()]) continue;
     steps.push_back(k);
@@ -153,6 +137,25 @@ uint64_t total_triangles(const LodChain& chain) {
   uint64_t sum = 0;
   for (const LodLevel& l : chain.levels) sum += l.triangles;
   return sum;
+}
+
+double continuum_rounding(const ProgressiveMesh& pm) {
+  double worst = 0;
+  for (const Vec3& p : pm.base.positions) detail::round_to_float(p, worst);
+  for (const CollapseRecord& c : pm.collapses) detail::round_to_float(c.position, worst);
+  return worst;
+}
+
+// The file adds its rounding to the bound. Stepping back one collapse at a time while the
+// extracted mesh's own rounding pushed it over cost one extraction per step: far from the origin,
+// where the rounding is a sizeable part of e, thousands of them (an 80 k torus at 3e4: 3.4 s of
+// chain after a 2.7 s simplification). One bound for the whole continuum instead, and a
+// binary search: bounds are non-decreasing in k, and so is with_rounding.
+size_t steps_within_written(const ProgressiveMesh& pm, double e, double rounding) {
+  if (rounding < 0) rounding = continuum_rounding(pm);
+  auto it = std::partition_point(pm.collapses.begin(), pm.collapses.end(),
+                                 [=](const CollapseRecord& c) { return with_rounding(c.bound, rounding) <= e; });
+  return static_cast<size_t>(it - pm.collapses.begin());
 }
 
 LodChain build_lod_chain(const Mesh& input, const ProgressiveMesh& pm, const LodOptions& options) {
