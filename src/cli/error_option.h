@@ -18,9 +18,10 @@ ErrorSpec parse_error_spec(const std::string& text, const char* option);
 // The limit in model units for a mesh whose bbox diagonal is `diagonal`.
 inline double error_in_units(const ErrorSpec& e, double diagonal) { return e.percent ? e.value / 100 * diagonal : e.value; }
 
-// An upper bound on how far writing float32 moves any vertex of an LOD within `limit` of `mesh`.
-// A file's bound adds its rounding, so a command asked for `limit` simplifies to `limit` minus
-// this (0 when `limit` is infinite).
+// An upper bound on how far writing float32 moves any vertex of an LOD within `limit` of `mesh`,
+// known before simplifying (0 when `limit` is infinite). `--error` steps back along the
+// progressive mesh instead (lod.h steps_within_written); this is for limits the simplifier must
+// know in advance: `--uv-error`, which skips edges rather than stopping.
 double float32_rounding_reserve(const Mesh& mesh, double limit);
 
 // The same for a part that OBJ or PLY write with `transform` baked into the positions: the
