@@ -19,6 +19,7 @@
 #include "cli/error_option.h"
 #include "cli/surface_input.h"
 #include "cli/threads.h"
+#include "io/write_common.h"
 
 namespace boundlod::cli {
 namespace {
@@ -109,7 +110,8 @@ void run(const SimplifyArgs& args) {
   // One file holds every part, and its bound is the largest part bound plus the largest rounding:
   // each part keeps room for the rounding of all of them.
   double rounding = 0;
-  for (const SimplifyResult& part : r.parts) rounding = std::max(rounding, continuum_rounding(part.pm));
+  if (std::isfinite(error_limit))
+    for (const SimplifyResult& part : r.parts) rounding = std::max(rounding, continuum_rounding(part.pm));
   r.bound = 0;
   for (SimplifyResult& part : r.parts) {
     step_back_for_rounding(part, error_limit, rounding);
@@ -139,7 +141,7 @@ void run(const SimplifyArgs& args) {
     texture_bound = std::max(texture_bound, r.parts[k].texture_bound);
     lipschitz = std::max(lipschitz, r.parts[k].uv_lipschitz);
     for (const Vec2& u : out.parts[k].mesh.uvs)
-      uv_rounding = std::max(uv_rounding, length(Vec2{u.x - static_cast<float>(u.x), u.y - static_cast<float>(u.y)}));
+      uv_rounding = std::max(uv_rounding, detail::rounding_length(Vec3{u.x - static_cast<float>(u.x), u.y - static_cast<float>(u.y), 0}));
   }
   const bool textured = options.keep_uvs && lipschitz > 0;
   texture_bound = with_rounding(texture_bound, written.max_rounding + lipschitz * uv_rounding * (1 + 1e-9));

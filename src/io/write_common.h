@@ -1,8 +1,12 @@
 // boundlod — helpers shared by the writers (internal).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "boundlod/mesh.h"
 
@@ -24,13 +28,42 @@ struct FloatPoint {
   float x, y, z;
 };
 
+// |v| rounded up, for the exact differences between a value and its float32 rounding. The squares,
+// sums and root round by under 3 ulps. Below 2^-500 the squares could underflow (coordinates of
+// 1e-200 gave 0 for a float32 file that had moved every vertex to 0): there the largest
+// component is scaled out first, the quotients in [0, 1] rounding by an ulp each, and the
+// smallest double covers the product's rounding if it lands among the subnormals.
+inline double rounding_length(Vec3 v) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  if (!(m < 0x1p-500)) return (1 + 8 * eps) * length(v);
+  if (m == 0) return 0;
+  const Vec3 u{v.x / m, v.y / m, v.z / m};
+  return (1 + 16 * eps) * (m * length(u)) + std::numeric_limits<double>::denorm_min();
+}
+
 // The float32 a position is written as, and how far that moves it (accumulated into `max_rounding`).
+// How far writing p as float32 moves it: +infinity when a coordinate is beyond float32's range.
+// The differences are exact (Sterbenz, or the value itself when float32 flushes it to 0).
+inline double float32_rounding(const Vec3& p) {
+  const Vec3 f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+  if (!std::isfinite(f.x) || !std::isfinite(f.y) || !std::isfinite(f.z)) return HUGE_VAL;
+  return rounding_length(Vec3{p.x - f.x, p.y - f.y, p.z - f.z});
+}
+
+// The float32 a position is written as, and how far that moves it (accumulated into
+// `max_rounding`). A position beyond float32's range would be written as inf: refused (the
+// writers add the file's name).
 inline FloatPoint round_to_float(const Vec3& p, double& max_rounding) {
-  FloatPoint f{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
-  // The differences are exact (Sterbenz); the squares, sums and root round by under 3 ulps.
-  const double d = (1 + 8 * std::numeric_limits<double>::epsilon()) * length(Vec3{p.x - f.x, p.y - f.y, p.z - f.z});
+  const double d = float32_rounding(p);
+  if (d == HUGE_VAL) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "position (%.9g, %.9g, %.9g) is beyond the range of float32 (3.4e38), which the file stores",
+                  p.x, p.y, p.z);
+    throw std::range_error(buf);
+  }
   if (d > max_rounding) max_rounding = d;
-  return f;
+  return {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
 }
 
 // How far the double evaluation of to_scene(m, p) can be from the exact affine image: a

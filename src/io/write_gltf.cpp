@@ -284,8 +284,13 @@ WriteReport write_lod_glb(const std::filesystem::path& file, const LodScene& sce
     std::vector<SceneLevel> scene_levels;
     for (const LodLevel& level : chain.levels) {
       scene_levels.push_back(in_scene(chain, level, stretch));
-      const Vertices v = build_vertices(level.mesh, report.max_rounding);
       const std::string name = (part.name.empty() ? "part" : part.name) + "_lod" + std::to_string(level.index);
+      Vertices v;
+      try {
+        v = build_vertices(level.mesh, report.max_rounding);
+      } catch (const std::range_error& e) {  // nothing is written yet: the file is built in memory
+        throw InputError(file.string(), name, e.what());
+      }
       const int material = b.material(scene, part.material, level.mesh.has_uvs());
       tinygltf::Node node;
       node.name = name;

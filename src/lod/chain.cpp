@@ -18,7 +18,7 @@ namespace {
 // to the bound (the writers' own measure, io/write_common.h).
 double float_rounding(const Mesh& m) {
   double worst = 0;
-  for (const Vec3& p : m.positions) detail::round_to_float(p, worst);
+  for (const Vec3& p : m.positions) worst = std::max(worst, detail::float32_rounding(p));
   return worst;
 }
 
@@ -141,8 +141,8 @@ uint64_t total_triangles(const LodChain& chain) {
 
 double continuum_rounding(const ProgressiveMesh& pm) {
   double worst = 0;
-  for (const Vec3& p : pm.base.positions) detail::round_to_float(p, worst);
-  for (const CollapseRecord& c : pm.collapses) detail::round_to_float(c.position, worst);
+  for (const Vec3& p : pm.base.positions) worst = std::max(worst, detail::float32_rounding(p));
+  for (const CollapseRecord& c : pm.collapses) worst = std::max(worst, detail::float32_rounding(c.position));
   return worst;
 }
 

@@ -204,6 +204,60 @@ TEST(CliSimplify, UvErrorLimitHoldsForTheFloat32File) {
   EXPECT_GE(below_input, 3);  // the limits leave room to simplify
 }
 
+// Coordinates of 1e-200 are below float32's smallest subnormal: the file holds every vertex at 0,
+// so it is max |p| from the input. The rounding's length once underflowed to 0 (bound 5e-324).
+TEST(CliSimplify, BoundCoversTheFloat32FlushToZero) {
+  auto dir = test::temp_dir();
+  const std::string in = (dir / "tiny.obj").string(), out = (dir / "tiny_lod.obj").string();
+  const Mesh torus = make_wrinkled_torus(12);
+  double farthest = 0;
+  {
+    std::ofstream f(in);
+    f.precision(17);
+    for (const Vec3& v : torus.positions) {
+      const Vec3 p = 1e-200 * v;
+      farthest = std::max(farthest, length(Vec3{1e200 * p.x, 1e200 * p.y, 1e200 * p.z}));
+      f << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    }
+    for (const Tri& t : torus.triangles) f << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+  }
+  CliRun r = run_cli(dir, "simplify \"" + in + "\" -o \"" + out + "\" --ratio 0.5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  // The farthest input point from 0 is a vertex (|x| is convex), at `farthest` · 1e-200.
+  EXPECT_GE(nlohmann::json::parse(r.out)["bound"].get<double>(), farthest * 1e-200 * (1 - 1e-12));
+}
+
+// Beyond float32's range a coordinate would be written as inf: every writer refuses, naming the
+// file, and leaves nothing behind.
+TEST(CliInput, PositionsBeyondFloat32AreRefusedByTheWriters) {
+  auto dir = test::temp_dir();
+  const std::string in = (dir / "huge.obj").string();
+  {
+    std::ofstream f(in);
+    f.precision(17);
+    const Mesh torus = make_wrinkled_torus(12);
+    for (const Vec3& v : torus.positions) f << "v " << 1e39 * v.x << ' ' << 1e39 * v.y << ' ' << 1e39 * v.z << '\n';
+    for (const Tri& t : torus.triangles) f << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+  }
+  const std::string pm = (dir / "huge.blpm").string();
+  ASSERT_EQ(run_cli(dir, "pm \"" + in + "\" -o \"" + pm + "\" --quiet").exit_code, 0);  // float64: fine
+  const std::vector<std::pair<std::string, std::string>> runs{
+      {"simplify \"" + in + "\" -o ", "s.obj\" --ratio 0.5"},
+      {"simplify \"" + in + "\" -o ", "s.ply\" --error 1%"},
+      {"lod \"" + in + "\" -o ", "l.glb\" --quiet"},
+      {"extract \"" + pm + "\" -o ", "x.ply\" --triangles 100"}};
+  for (const auto& [command, output] : runs) {
+    const std::string file = (dir / output.substr(0, output.find('"'))).string();
+    CliRun r = run_cli(dir, command + "\"" + (dir / "").string() + output);
+    EXPECT_EQ(r.exit_code, 1) << command << r.out;
+    EXPECT_NE(r.out.find(file + ": "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("beyond the range of float32"), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(file)) << file;
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
 TEST(CliInfo, BunnyMatchesTheModelsReadme) {
   BOUNDLOD_REQUIRE_MODEL(bunny, "stanford-bunny.obj");
   auto dir = test::temp_dir();
