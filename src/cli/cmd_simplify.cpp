@@ -45,11 +45,10 @@ double uv_float32_reserve(const Scene& scene) {
   return (1 + 1e-12) * std::sqrt(std::ldexp(mu, -24) * std::ldexp(mu, -24) + std::ldexp(mv, -24) * std::ldexp(mv, -24)) + 1e-45;
 }
 
-// With --error: the float32 file adds its rounding to the bound, so the collapses after the last
-// one whose bound keeps within the limit with `rounding` (lod.h's continuum_rounding, as `lod`
-// does) are dropped; the part then stopped at the error limit.
+// The float32 file adds its rounding to the bound, so the collapses after the last one whose
+// bound keeps within the limit with `rounding` (lod.h's continuum_rounding, as `lod` does) are
+// dropped; the part then stopped at the error limit.
 void step_back_for_rounding(SimplifyResult& part, double limit, double rounding) {
-  if (!std::isfinite(limit)) return;
   ProgressiveMesh& pm = part.pm;
   const size_t steps = steps_within_written(pm, limit, rounding);
   if (steps == pm.collapses.size()) return;
@@ -64,6 +63,19 @@ void step_back_for_rounding(SimplifyResult& part, double limit, double rounding)
   part.bound = bound_after(pm, steps);
   part.texture_bound = texture_bound_after(pm, steps);
   part.stop = StopReason::ErrorLimit;
+}
+
+// With --error, every part steps back for the rounding. One file holds them all, and its bound is
+// the largest part bound plus the largest rounding: each part keeps room for that of all of them.
+void step_back_for_rounding(SceneSimplifyResult& r, double limit) {
+  if (!std::isfinite(limit)) return;
+  double rounding = 0;
+  for (const SimplifyResult& part : r.parts) rounding = std::max(rounding, continuum_rounding(part.pm));
+  r.bound = 0;
+  for (SimplifyResult& part : r.parts) {
+    step_back_for_rounding(part, limit, rounding);
+    r.bound = std::max(r.bound, part.bound);
+  }
 }
 
 void run(const SimplifyArgs& args) {
@@ -107,16 +119,7 @@ void run(const SimplifyArgs& args) {
   uint32_t triangles = 0;
   uint64_t evaluations = 0, collapses = 0;
   StopReason stop = StopReason::TargetTriangles;
-  // One file holds every part, and its bound is the largest part bound plus the largest rounding:
-  // each part keeps room for the rounding of all of them.
-  double rounding = 0;
-  if (std::isfinite(error_limit))
-    for (const SimplifyResult& part : r.parts) rounding = std::max(rounding, continuum_rounding(part.pm));
-  r.bound = 0;
-  for (SimplifyResult& part : r.parts) {
-    step_back_for_rounding(part, error_limit, rounding);
-    r.bound = std::max(r.bound, part.bound);
-  }
+  step_back_for_rounding(r, error_limit);
   for (size_t k = 0; k < scene.parts.size(); ++k) {
     Part part = scene.parts[k];
     part.mesh = extract_steps(r.parts[k].pm, r.parts[k].pm.collapses.size());
