@@ -26,12 +26,14 @@ struct ExtractArgs {
   bool has_triangles = false, json = false, quiet = false;
 };
 
-// Most collapses whose bound, carried to the scene, is ≤ e (bounds never decrease along the
-// continuum and `stretched` is monotone). Comparing the stretched bound, rather than dividing e
-// by the stretch, keeps the limit exact in scene units.
-size_t steps_for_error(const ProgressiveMesh& pm, double stretch, double e) {
-  auto it = std::partition_point(pm.collapses.begin(), pm.collapses.end(),
-                                 [=](const CollapseRecord& c) { return stretched(stretch, c.bound) <= e; });
+// Most collapses whose bound, carried to the scene and with `rounding` added (rounded up), is ≤ e
+// (bounds never decrease along the continuum, and `stretched` and with_rounding are monotone).
+// Comparing the stretched sum, rather than dividing e by the stretch or subtracting the rounding
+// from it (which can round up), keeps the limit exact in scene units.
+size_t steps_for_error(const ProgressiveMesh& pm, double stretch, double e, double rounding) {
+  auto it = std::partition_point(pm.collapses.begin(), pm.collapses.end(), [=](const CollapseRecord& c) {
+    return with_rounding(stretched(stretch, c.bound), rounding) <= e;
+  });
   return static_cast<size_t>(it - pm.collapses.begin());
 }
 
@@ -61,7 +63,7 @@ double part_rounding(const PmPart& p, double stretch, double limit) {
 // The most collapses whose bound, in scene units, keeps within `limit` with `rounding` added.
 size_t steps_for_limit(const PmPart& p, double stretch, double limit, double rounding) {
   if (detail::is_identity(p.transform)) return steps_within_written(p.pm, limit, rounding);
-  return steps_for_error(p.pm, stretch, limit - rounding);
+  return steps_for_error(p.pm, stretch, limit, rounding);
 }
 
 void run(const ExtractArgs& args) {

@@ -103,7 +103,8 @@ void run(const SimplifyArgs& args) {
     // The file's texture bound adds the rounding of its positions and, through L, of its UVs
     // (below): the simplifier keeps room for both. An LOD within the texture bound of the input
     // is within it geometrically too (the box bound is part of the texture bound).
-    options.max_texture_error = std::max(0.0, uv_limit - float32_rounding_reserve(all, uv_limit));
+    // (The difference rounded down: rounded up, the sum below could land an ulp over the limit.)
+    options.max_texture_error = std::max(0.0, std::nextafter(uv_limit - float32_rounding_reserve(all, uv_limit), 0.0));
     options.uv_rounding = uv_float32_reserve(scene);
   }
   if (args.keep_normals)
