@@ -12,26 +12,14 @@
 #include "boundlod/io.h"
 #include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
+#include "support/cli_run.h"
 #include "support/models.h"
 
 namespace boundlod {
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string out;
-};
-
-CliRun run_cli(const std::filesystem::path& dir, const std::string& args) {
-  const auto out_file = dir / "stdout.txt";
-  const std::string cmd =
-      std::string("\"") + BOUNDLOD_CLI_PATH + "\" " + args + " > \"" + out_file.string() + "\" 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(out_file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
-}
+using test::CliRun;
+using test::run_cli;
 
 std::string read_bytes(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

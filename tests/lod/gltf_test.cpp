@@ -16,6 +16,7 @@
 #include "boundlod/io.h"
 #include "boundlod/lod.h"
 #include "boundlod/simplify.h"
+#include "lod/gltf_read.h"
 #include "lod/lod_test_util.h"
 #include "support/models.h"
 
@@ -65,15 +66,7 @@ tinygltf::Model load(const std::filesystem::path& p) {
   return model;
 }
 
-template <class T>
-std::vector<T> read_accessor(const tinygltf::Model& m, int index, int width) {
-  const tinygltf::Accessor& a = m.accessors[static_cast<size_t>(index)];
-  const tinygltf::BufferView& v = m.bufferViews[static_cast<size_t>(a.bufferView)];
-  const auto* base = m.buffers[static_cast<size_t>(v.buffer)].data.data() + v.byteOffset + a.byteOffset;
-  std::vector<T> out(a.count * static_cast<size_t>(width));
-  std::memcpy(out.data(), base, out.size() * sizeof(T));
-  return out;
-}
+using test::read_accessor;
 
 std::vector<uint32_t> read_indices(const tinygltf::Model& m, int index) {
   const tinygltf::Accessor& a = m.accessors[static_cast<size_t>(index)];

@@ -22,8 +22,10 @@
 #include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
 #include "boundlod/stats.h"
+#include "lod/gltf_read.h"
 #include "lod/lod_test_util.h"
 #include "support/blpm_bytes.h"
+#include "support/cli_run.h"
 #include "support/models.h"
 
 namespace boundlod {
@@ -48,21 +50,8 @@ Transform rotated_stretched_moved() {
   return m;
 }
 
-struct CliRun {
-  int exit_code;
-  std::string out;
-};
-
-CliRun run_cli(const std::filesystem::path& dir, const std::string& args) {
-  const auto out_file = dir / "stdout.txt";
-  const std::string cmd =
-      std::string("\"") + BOUNDLOD_CLI_PATH + "\" " + args + " > \"" + out_file.string() + "\" 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(out_file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
-}
+using test::CliRun;
+using test::run_cli;
 
 // The input as the user sees it: the base mesh in scene coordinates.
 Mesh in_scene(const Mesh& mesh, const Transform& transform) {
@@ -171,15 +160,7 @@ TEST(ExtractInSceneUnits, ProjectiveTransformIsRefused) {
 
 // ---- the LOD chain's GLB: the node matrix puts the part in the scene ---------------------------
 
-template <class T>
-std::vector<T> read_accessor(const tinygltf::Model& m, int index, int width) {
-  const tinygltf::Accessor& a = m.accessors[static_cast<size_t>(index)];
-  const tinygltf::BufferView& v = m.bufferViews[static_cast<size_t>(a.bufferView)];
-  const auto* base = m.buffers[static_cast<size_t>(v.buffer)].data.data() + v.byteOffset + a.byteOffset;
-  std::vector<T> out(a.count * static_cast<size_t>(width));
-  std::memcpy(out.data(), base, out.size() * sizeof(T));
-  return out;
-}
+using test::read_accessor;
 
 // A level node as the viewer shows it: float32 positions, the node's matrix applied.
 Mesh node_in_scene(const tinygltf::Model& model, const tinygltf::Node& node) {

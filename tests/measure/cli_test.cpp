@@ -12,6 +12,7 @@
 
 #include "boundlod/generate.h"
 #include "boundlod/mesh.h"
+#include "support/cli_run.h"
 #include "support/models.h"
 
 namespace boundlod {
@@ -28,21 +29,8 @@ void write_grid_obj(const std::filesystem::path& path, int n, double z) {
       out << "f " << id(i, j) << ' ' << id(i + 1, j) << ' ' << id(i + 1, j + 1) << ' ' << id(i, j + 1) << '\n';
 }
 
-struct CliRun {
-  int exit_code;
-  std::string out;
-};
-
-// Runs the CLI with its output captured in `dir`/stdout.txt (test::temp_dir() would empty `dir`).
-CliRun run_cli(const std::filesystem::path& dir, const std::string& args) {
-  auto out_file = dir / "stdout.txt";
-  std::string cmd = std::string("\"") + BOUNDLOD_CLI_PATH + "\" " + args + " > \"" + out_file.string() + "\" 2>&1";
-  int status = std::system(cmd.c_str());
-  std::ifstream in(out_file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
-}
+using test::CliRun;
+using test::run_cli;
 
 TEST(CliMeasure, JsonHasTheScriptedKeys) {
   auto dir = test::temp_dir();
