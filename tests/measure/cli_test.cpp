@@ -159,6 +159,38 @@ TEST(CliSimplify, ErrorLimitHoldsForTheFloat32FileFarFromTheOrigin) {
   EXPECT_LE(nlohmann::json::parse(x.out)["bound"].get<double>(), e);
 }
 
+// Two parts in one file, one at the origin and one far from it: the file's bound is the larger
+// part bound plus the larger rounding, so the near part must keep room for the far part's
+// rounding too (simplify steps each part back with the largest of them).
+TEST(CliSimplify, ErrorLimitHoldsForPartsFarApart) {
+  auto dir = test::temp_dir();
+  const std::string in = (dir / "two.obj").string(), out = (dir / "two_lod.obj").string();
+  {
+    std::ofstream f(in);
+    f.precision(17);
+    const Mesh near = make_wrinkled_torus(24), far = make_wrinkled_torus(16);
+    f << "o near\n";
+    for (const Vec3& v : near.positions) f << "v " << v.x << ' ' << v.y << ' ' << v.z << '\n';
+    for (const Tri& t : near.triangles) f << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+    f << "o far\n";
+    const size_t base = near.positions.size() + 1;
+    // float32 spacing at 1e5 is 2^-7: the far part's rounding, about 0.008, is a sixth of a limit.
+    for (const Vec3& v : far.positions) f << "v " << v.x + 1e5 << ' ' << v.y << ' ' << v.z << '\n';
+    for (const Tri& t : far.triangles) f << "f " << t[0] + base << ' ' << t[1] + base << ' ' << t[2] + base << '\n';
+  }
+  for (const char* limit : {"0.05", "0.2"}) {
+    CliRun r = run_cli(dir, "simplify \"" + in + "\" -o \"" + out + "\" --error " + limit + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
+    const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+    EXPECT_LE(j["bound"].get<double>(), std::stod(limit)) << limit;
+    EXPECT_LT(j["triangles"].get<uint32_t>(), j["input_triangles"].get<uint32_t>()) << limit;
+    CliRun m = run_cli(dir, "measure \"" + in + "\" \"" + out + "\" --json");
+    ASSERT_EQ(m.exit_code, 0) << m.out;
+    EXPECT_LE(nlohmann::json::parse(m.out)["hausdorff"].get<double>(), j["bound"].get<double>()) << limit;
+  }
+}
+
 // The texture bound of the written file adds the float32 rounding of its positions and, through
 // the UV map's Lipschitz constant L, of its UVs. With UVs far from 0 the latter is visible, and
 // `--uv-error` must still hold for what is written (the simplifier keeps room for it).
