@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
-#include <string>
 
 #include "boundlod/mesh.h"
 
@@ -42,7 +41,6 @@ inline double rounding_length(Vec3 v) {
   return (1 + 16 * eps) * (m * length(u)) + std::numeric_limits<double>::denorm_min();
 }
 
-// The float32 a position is written as, and how far that moves it (accumulated into `max_rounding`).
 // How far writing p as float32 moves it: +infinity when a coordinate is beyond float32's range.
 // The differences are exact (Sterbenz, or the value itself when float32 flushes it to 0).
 inline double float32_rounding(const Vec3& p) {
