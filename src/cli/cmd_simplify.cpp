@@ -35,14 +35,12 @@ struct SimplifyArgs {
 };
 
 // An upper bound on how far writing float32 moves any corner's UV in an LOD of `scene`: the
-// LOD's UVs are interpolated inside the input's UV triangles (§6), so within the input's UV bbox,
-// and rounding a coordinate x to float32 moves it by at most 2^-24·|x| (plus half the smallest
-// subnormal float).
+// LOD's UVs are interpolated inside the input's UV triangles (§6), so within the input's UV bbox.
 double uv_float32_reserve(const Scene& scene) {
   double mu = 0, mv = 0;
   for (const Part& p : scene.parts)
     for (const Vec2& uv : p.mesh.uvs) mu = std::max(mu, std::fabs(uv.x)), mv = std::max(mv, std::fabs(uv.y));
-  return (1 + 1e-12) * std::sqrt(std::ldexp(mu, -24) * std::ldexp(mu, -24) + std::ldexp(mv, -24) * std::ldexp(mv, -24)) + 1e-45;
+  return float32_reserve({mu, mv, 0});
 }
 
 // The float32 file adds its rounding to the bound, so the collapses after the last one whose

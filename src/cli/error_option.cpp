@@ -25,18 +25,27 @@ ErrorSpec parse_error_spec(const std::string& text, const char* option) {
   return {v, percent};
 }
 
-// Such a vertex lies in the bbox grown by `limit`, and rounding a coordinate x to float32 moves it
-// by at most 2^-24·|x| (plus half the smallest subnormal float, for tiny coordinates).
-double float32_rounding_reserve(const Mesh& mesh, double limit) {
-  if (!std::isfinite(limit) || mesh.positions.empty()) return 0;
+// Rounding a coordinate x to float32 moves it by at most 2^-24·|x| (plus half the smallest
+// subnormal float, for tiny coordinates).
+double float32_reserve(Vec3 largest_abs) {
   double sum = 0;
   for (int i = 0; i < 3; ++i) {
-    double m = 0;
-    for (const Vec3& p : mesh.positions) m = std::max(m, std::fabs(p[i]));
-    const double axis = std::ldexp(m + limit, -24) + 1e-45;
+    const double axis = std::ldexp(largest_abs[i], -24) + 1e-45;
     sum += axis * axis;
   }
   return (1 + 1e-12) * std::sqrt(sum);
+}
+
+// Such a vertex lies in the bbox grown by `limit`.
+double float32_rounding_reserve(const Mesh& mesh, double limit) {
+  if (!std::isfinite(limit) || mesh.positions.empty()) return 0;
+  Vec3 largest;
+  for (int i = 0; i < 3; ++i) {
+    double m = 0;
+    for (const Vec3& p : mesh.positions) m = std::max(m, std::fabs(p[i]));
+    largest[i] = m + limit;
+  }
+  return float32_reserve(largest);
 }
 
 // An LOD vertex is within limit / stretch of the part's bbox in the part's coordinates, and the

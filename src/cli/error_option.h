@@ -18,6 +18,10 @@ ErrorSpec parse_error_spec(const std::string& text, const char* option);
 // The limit in model units for a mesh whose bbox diagonal is `diagonal`.
 inline double error_in_units(const ErrorSpec& e, double diagonal) { return e.percent ? e.value / 100 * diagonal : e.value; }
 
+// An upper bound on how far writing float32 moves a point whose coordinates are at most
+// `largest_abs` in absolute value (per axis): 2^-24 of each, plus half the smallest subnormal float.
+double float32_reserve(Vec3 largest_abs);
+
 // An upper bound on how far writing float32 moves any vertex of an LOD within `limit` of `mesh`,
 // known before simplifying (0 when `limit` is infinite). `--error` steps back along the
 // progressive mesh instead (lod.h steps_within_written); this is for limits the simplifier must

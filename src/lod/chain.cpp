@@ -16,9 +16,9 @@ namespace {
 
 // Largest distance between a position and its float32 rounding, rounded up: what a writer adds
 // to the bound (the writers' own measure, io/write_common.h).
-double float_rounding(const Mesh& m) {
+double float_rounding(const std::vector<Vec3>& positions) {
   double worst = 0;
-  for (const Vec3& p : m.positions) worst = std::max(worst, detail::float32_rounding(p));
+  for (const Vec3& p : positions) worst = std::max(worst, detail::float32_rounding(p));
   return worst;
 }
 
@@ -38,7 +38,7 @@ LodLevel make_level(const ProgressiveMesh& pm, size_t steps) {
   level.mesh = extract_steps(pm, steps);
   recompute_normals(level.mesh);  // §6: from the level's own faces, keeping its creases
   level.triangles = static_cast<uint32_t>(level.mesh.triangles.size());
-  level.bound = with_rounding(bound_after(pm, steps), float_rounding(level.mesh));
+  level.bound = with_rounding(bound_after(pm, steps), float_rounding(level.mesh.positions));
   return level;
 }
 
@@ -65,11 +65,10 @@ std::vector<size_t> halving_steps(const ProgressiveMesh& pm, uint32_t n, const L
 std::vector<size_t> error_steps(const ProgressiveMesh& pm, std::vector<double> errors) {
   std::sort(errors.begin(), errors.end());
   std::vector<size_t> steps;
-  const size_t total = pm.collapses.size();
   const double rounding = continuum_rounding(pm);
   for (double e : errors) {
     const size_t k = steps_within_written(pm, e, rounding);
-    if (k == 0 || k > total) continue;
+    if (k == 0) continue;
     if (!steps.empty() && pm.triangles_after[k] >= pm.triangles_after[steps.back()]) continue;
     steps.push_back(k);
   }
@@ -140,8 +139,7 @@ uint64_t total_triangles(const LodChain& chain) {
 }
 
 double continuum_rounding(const ProgressiveMesh& pm) {
-  double worst = 0;
-  for (const Vec3& p : pm.base.positions) worst = std::max(worst, detail::float32_rounding(p));
+  double worst = float_rounding(pm.base.positions);
   for (const CollapseRecord& c : pm.collapses) worst = std::max(worst, detail::float32_rounding(c.position));
   return worst;
 }
@@ -171,7 +169,7 @@ LodChain build_lod_chain(const Mesh& input, const ProgressiveMesh& pm, const Lod
   LodLevel first;
   first.mesh = input;
   first.triangles = chain.input_triangles;
-  first.bound = float_rounding(input);
+  first.bound = float_rounding(input.positions);
   chain.levels.push_back(std::move(first));
 
   const std::vector<size_t> steps = options.errors.empty() ? halving_steps(pm, chain.input_triangles, options)
