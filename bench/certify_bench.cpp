@@ -42,6 +42,20 @@ struct CpuClock {
 
 double seconds_since(double t) { return CpuClock::now() - t; }
 
+// The least CPU time of BOUNDLOD_BENCH_REPEAT runs (default 1): a shared machine only ever adds.
+template <typename F>
+double least_time(F&& run) {
+  const char* env = std::getenv("BOUNDLOD_BENCH_REPEAT");
+  const int repeat = env ? std::max(1, std::atoi(env)) : 1;
+  double best = HUGE_VAL;
+  for (int i = 0; i < repeat; ++i) {
+    const double t0 = CpuClock::now();
+    run();
+    best = std::min(best, seconds_since(t0));
+  }
+  return best;
+}
+
 #ifdef BOUNDLOD_BENCH_CGAL
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
@@ -79,25 +93,18 @@ void speed(const Mesh& input) {
   for (double pct : levels) {
     const Level level =
         level_at(r.pm, steps_for_triangles(r.pm, static_cast<uint32_t>(n * pct / 100)), {.certify = false});
-    auto t0 = CpuClock::now();
-    const CertifiedDistance d = certify_hausdorff(level.mesh, input);
-    const double ours = seconds_since(t0);
+    CertifiedDistance d, s, lod_to_input, input_to_lod;
+    const double ours = least_time([&] { d = certify_hausdorff(level.mesh, input); });
     // The same with the mapping's per-triangle box bounds as seeds (what level_at does).
     const std::vector<double> seeds = triangle_bounds(r.pm, level.steps);
-    t0 = CpuClock::now();
-    const CertifiedDistance s = certify_hausdorff(level.mesh, input, {.a_bounds = seeds});
-    const double seeded = seconds_since(t0);
-    t0 = CpuClock::now();
-    const CertifiedDistance lod_to_input = certify_one_sided(level.mesh, input);
-    const double t_ab = seconds_since(t0);
-    t0 = CpuClock::now();
-    const CertifiedDistance input_to_lod = certify_one_sided(input, level.mesh);
-    const double t_ba = seconds_since(t0);
+    const double seeded = least_time([&] { s = certify_hausdorff(level.mesh, input, {.a_bounds = seeds}); });
+    const double t_ab = least_time([&] { lod_to_input = certify_one_sided(level.mesh, input); });
+    const double t_ba = least_time([&] { input_to_lod = certify_one_sided(input, level.mesh); });
     std::string cgal = "CGAL: not built";
 #ifdef BOUNDLOD_BENCH_CGAL
     if (!std::getenv("BOUNDLOD_NO_CGAL")) {  // CGAL takes seconds per pair
       const CgalMesh ca = to_cgal(level.mesh), cb = to_cgal(input);
-      t0 = CpuClock::now();
+      const double t0 = CpuClock::now();
       const double cu = cgal_upper(ca, cb, 0.01 * d.lower);
       cgal =
           fmt::format("CGAL upper {:.6g} in {:.3f} s ({:.1f}x ours)", cu, seconds_since(t0), seconds_since(t0) / ours);

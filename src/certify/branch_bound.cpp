@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "certify/round.h"
+
 namespace boundlod::certify {
 namespace {
-
-double up(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
 
 Vec3 midpoint(Vec3 a, Vec3 b) { return 0.5 * (a + b); }
 

@@ -5,14 +5,13 @@
 #include <limits>
 
 #include "certify/plane.h"
+#include "certify/round.h"
 
 namespace boundlod::certify {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-double up(double x) { return std::nextafter(x, kInf); }
 
 size_t next(size_t i) { return i == 2 ? 0 : i + 1; }
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "certify/round.h"
+
 namespace boundlod::certify {
 namespace {
 
@@ -14,8 +16,6 @@ constexpr double kTiny = 0x1p-996;
 // Below this cosine between n and the plane's normal a gap is not worth bounding (it is ≥ 10×
 // the plane distance): +∞ instead.
 constexpr double kMinCos = 0.1;
-
-double up(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
 
 Vec3 abs3(Vec3 v) { return {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}; }
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 
+#include "certify/round.h"
 #include "mesh/float32.h"
 
 namespace boundlod::certify {
@@ -27,8 +28,6 @@ constexpr double kInsideMargin = 1e-8;
 // Relative allowance of the lower side for the computed normal's direction and the segment
 // parameter (errors ~ε/sin ≤ 1e-13 relative for non-slivers).
 constexpr double kLowerRelative = 1e-11;
-
-double up(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
 
 // |v| rounded up (mesh/float32.h: ≤ 3 ulps of rounding in the squares, sum and root, and safe
 // against underflow), times (1 + 4ε) for the rounding of the difference that produced v.

@@ -46,8 +46,12 @@ class TriangleTree {
     uint32_t first = 0;  // leaf: first slot in corners_; inner: the left child (right = first + 1)
     uint32_t count = 0;  // leaf: triangles; inner: 0
   };
-  void build(uint32_t node, uint32_t begin, uint32_t end, const std::vector<Corners>& corners,
-             const std::vector<Vec3>& centroids, std::vector<uint32_t>& order);
+  struct BuildItem {
+    Vec3 centroid;
+    uint32_t triangle = 0;
+  };
+  void build(uint32_t node, uint32_t begin, uint32_t end, std::vector<BuildItem>& items);
+  void bound_boxes(uint32_t node);
   void weld_and_plane(const Mesh& mesh, const std::vector<uint32_t>& order);
 
   std::vector<Corners> corners_;  // in leaf order: triangle ids here are these slots

@@ -7,12 +7,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "boundlod/certify.h"
 #include "boundlod/generate.h"
+#include "certify/round.h"
 #include "geom/test_rng.h"
 #include "measure/closest_point.h"
 
@@ -95,6 +98,30 @@ void expect_brackets(const Brute& brute, double lower, double upper, double tole
   EXPECT_LE(lower, brute.value + brute.spacing + rounding) << what;
   EXPECT_GE(upper, brute.value) << what;
   EXPECT_LE(upper, brute.value + brute.spacing + tolerance + rounding) << what;
+}
+
+// The inline rounding is std::nextafter(x, +∞) bit for bit: signs, zeros, subnormals, infinities.
+TEST(Certify, RoundingUpIsNextafter) {
+  Rng rng(97);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> xs{0.0,
+                         -0.0,
+                         kInf,
+                         -kInf,
+                         std::numeric_limits<double>::denorm_min(),
+                         -std::numeric_limits<double>::denorm_min(),
+                         std::numeric_limits<double>::max(),
+                         -std::numeric_limits<double>::max(),
+                         std::numeric_limits<double>::min(),
+                         1.0,
+                         -1.0};
+  for (int i = 0; i < 10000; ++i) {
+    const double m = rng.uniform(-1, 1) * std::ldexp(1.0, static_cast<int>(rng.uniform(-1070, 1020)));
+    xs.push_back(m);
+  }
+  for (double x : xs)
+    EXPECT_EQ(std::bit_cast<uint64_t>(certify::up(x)), std::bit_cast<uint64_t>(std::nextafter(x, kInf))) << x;
+  EXPECT_TRUE(std::isnan(certify::up(std::numeric_limits<double>::quiet_NaN())));
 }
 
 TEST(Certify, RandomSoupsAreBracketedByTheBruteForce) {
