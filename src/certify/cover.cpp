@@ -19,10 +19,10 @@ size_t next(size_t i) { return i == 2 ? 0 : i + 1; }
 // edges made once (SideOf): a point is over P when it is on no edge's negative side.
 struct Piece {
   const Corners& p;
-  Plane plane;
   Vec3 n;
   double n_length = 0;
   std::array<SideOf, 3> edges;
+  GapsTo over_p;  // gaps along n to P's plane
 };
 
 // The shadow of segment [a, b] misses P's: both ends strictly outside one edge of P, or P's
@@ -35,10 +35,11 @@ bool segment_misses(const Piece& q, Vec3 a, Vec3 b) {
   return s0 != 0 && line(q.p[1]) == s0 && line(q.p[2]) == s0;
 }
 
-// c's shadow is certainly apart from P's: all of c's corners strictly outside one edge of P.
+// c's shadow is apart from P's as computed: all of c's corners outside one edge of P. Unproven
+// on purpose, like every choice of S: a c left out wrongly only makes the parity test fail.
 bool apart_by_p(const Piece& q, const Corners& w) {
   for (const SideOf& e : q.edges)
-    if (e(w[0]) < 0 && e(w[1]) < 0 && e(w[2]) < 0) return true;
+    if (e.raw(w[0]) < 0 && e.raw(w[1]) < 0 && e.raw(w[2]) < 0) return true;
   return false;
 }
 
@@ -59,11 +60,11 @@ bool apart_by_c(const Piece& q, const Corners& w) {
 // |height of P's point over c's plane| (affine over P: at most its largest at P's corners).
 // `enough`: a value at or below which the caller gains nothing from a smaller one (then P's
 // corners are not evaluated).
-double gap_bound(const Piece& q, const Corners& w, const Plane& c_plane, double enough) {
+double gap_bound(const Piece& q, const Corners& w, const GapsTo& over_c, double enough) {
   double c_all = 0, p_all = 0;
-  for (size_t k = 0; k < 3; ++k) c_all = std::max(c_all, gap_along(w[k], q.plane, q.n, q.n_length));
+  for (size_t k = 0; k < 3; ++k) c_all = std::max(c_all, q.over_p.gap(w[k]));
   if (c_all <= enough) return c_all;
-  for (size_t k = 0; k < 3; ++k) p_all = std::max(p_all, gap_along(q.p[k], c_plane, q.n, q.n_length));
+  for (size_t k = 0; k < 3; ++k) p_all = std::max(p_all, over_c.gap(q.p[k]));
   return std::min(c_all, p_all);
 }
 
@@ -72,9 +73,9 @@ double gap_bound(const Piece& q, const Corners& w, const Plane& c_plane, double 
 // gap is affine along an edge of c: at a crossing it is the interpolation of its ends' gaps, with
 // the crossing's parameter known to an interval from the sides' values), and P's corners over c.
 // All gaps here in units of |n| (signed_gap).
-double region_gap(const Piece& q, const Corners& w, const Plane& c_plane) {
+double region_gap(const Piece& q, const Corners& w, const GapsTo& over_c) {
   std::array<SignedGap, 3> g{}, h{};  // c's corners over P's plane, P's corners over c's
-  for (size_t k = 0; k < 3; ++k) g[k] = signed_gap(w[k], q.plane, q.n), h[k] = signed_gap(q.p[k], c_plane, q.n);
+  for (size_t k = 0; k < 3; ++k) g[k] = q.over_p.signed_gap(w[k]), h[k] = over_c.signed_gap(q.p[k]);
   auto size = [](const SignedGap& x) { return std::fabs(x.value) + x.error; };
   double side_value[3][3], side_error[3][3];
   int c_side[3][3], p_side[3][3];  // c_side[i][k]: c's corner k to P's edge i; p_side[j][i]: P's corner i to c's edge j
@@ -175,11 +176,12 @@ bool beyond_plane(const Piece& q, const Corners& w, double tau) {
 double cover_upper(const Corners& piece, const TriangleTree& to, double tau, CoverScratch& s) {
   const Plane plane = plane_of(piece);
   const Vec3 n = plane.normal;
+  const double n_length = length_up(n);
   const Piece q{.p = piece,
-                .plane = plane,
                 .n = n,
-                .n_length = length_up(n),
-                .edges = {SideOf(piece[0], piece[1], n), SideOf(piece[1], piece[2], n), SideOf(piece[2], piece[0], n)}};
+                .n_length = n_length,
+                .edges = {SideOf(piece[0], piece[1], n), SideOf(piece[1], piece[2], n), SideOf(piece[2], piece[0], n)},
+                .over_p = GapsTo(plane, n, n_length)};
   if (q.edges[0](piece[2]) != 1) return kInf;
   // The triangles with points over P within tau along n: in the box of P moved by ±tau·n̂. Any
   // subset of `to` gives a sound bound; a neighbour left out shares only edges whose shadows miss
@@ -200,8 +202,9 @@ double cover_upper(const Corners& piece, const TriangleTree& to, double tau, Cov
     const Corners& w = to.corners(c);
     // Apart by an edge of P: left out, its edges (if they bound S) miss P by that same edge.
     if (beyond_plane(q, w, tau) || apart_by_p(q, w)) continue;
-    double g = gap_bound(q, w, to.plane(c), upper);
-    if (!(g <= tau)) g = std::min(g, region_gap(q, w, to.plane(c)));
+    const GapsTo over_c(to.plane(c), q.n, q.n_length);
+    double g = gap_bound(q, w, over_c, upper);
+    if (!(g <= tau)) g = std::min(g, region_gap(q, w, over_c));
     if (g <= tau) {
       upper = std::max(upper, g);
       s.meeting.push_back(c);  // it may meet P's shadow: counted, and tried at the centroid

@@ -76,43 +76,47 @@ double SideOf::value(Vec3 w, double& error) const {
   return dot(d, m_);
 }
 
-SignedGap signed_gap(Vec3 y, const Plane& plane, Vec3 n) {
-  const Vec3 w = y - plane.origin;
-  const Vec3 aw = abs3(w), an = abs3(n), a_normal = abs3(plane.normal);
-  // Numerator and denominator as in gap_along: computed value ± a bound of its error.
-  const double num = dot(w, plane.normal);
-  const double num_error =
-      (4 * kEps * dot(aw, a_normal) + (1 + 2 * kEps) * (aw.x + aw.y + aw.z) * plane.error) * (1 + 4 * kEps) + kTiny;
-  const double den = dot(n, plane.normal);
-  const double den_error =
-      (4 * kEps * dot(an, a_normal) + (1 + 2 * kEps) * (an.x + an.y + an.z) * plane.error) * (1 + 4 * kEps);
-  const double den_low = std::fabs(den) - den_error;
-  if (!(den_low > kMinCos * std::sqrt(dot(n, n)) * plane.normal_length))
-    return {.value = 0, .error = std::numeric_limits<double>::infinity()};
-  const double v = num / den;
-  // |num/den − N/D| ≤ (|num − N| + |num/den|·|den − D|) / |D|, plus the division's rounding.
-  return {.value = v,
-          .error = up((num_error + std::fabs(v) * den_error) / den_low * (1 + 4 * kEps) + 2 * kEps * std::fabs(v))};
-}
-
 double length_up(Vec3 n) { return up(std::sqrt(dot(n, n)) * (1 + 4 * kEps) + kTiny); }
 
 // Exactly |x − y| = |(y − o)·N| |n| / |n·N|. Numerator and denominator are bounded apart: the
 // computed difference w = fl(y − o), the computed normal's error |N̂ − N| ≤ e, and the dots'
 // rounding (≤ 3u of Σ|terms|, taken as 4ε).
-double gap_along(Vec3 y, const Plane& plane, Vec3 n, double n_length) {
-  const Vec3 w = y - plane.origin;
-  const Vec3 aw = abs3(w), an = abs3(n), a_normal = abs3(plane.normal);
-  const double w1 = aw.x + aw.y + aw.z, n1 = an.x + an.y + an.z;
-  const double num =
-      (std::fabs(dot(w, plane.normal)) + 4 * kEps * dot(aw, a_normal) + (1 + 2 * kEps) * w1 * plane.error) *
-          (1 + 4 * kEps) +
-      kTiny;
-  const double den =
-      (std::fabs(dot(n, plane.normal)) - 4 * kEps * dot(an, a_normal) - (1 + 2 * kEps) * n1 * plane.error) *
-      (1 - 4 * kEps);
-  if (!(den > kMinCos * n_length * plane.normal_length)) return std::numeric_limits<double>::infinity();
-  return up(num * n_length / den * (1 + 4 * kEps));
+GapsTo::GapsTo(const Plane& plane, Vec3 n, double n_length)
+    : plane_(plane), a_normal_(abs3(plane.normal)), n_length_(n_length) {
+  const Vec3 an = abs3(n);
+  const double n1 = an.x + an.y + an.z;
+  den_ = dot(n, plane.normal);
+  const double slack = 4 * kEps * dot(an, a_normal_) + (1 + 2 * kEps) * n1 * plane.error;
+  const double gap_den = (std::fabs(den_) - slack) * (1 - 4 * kEps);
+  if (gap_den > kMinCos * n_length * plane.normal_length) gap_den_ = gap_den;
+  den_error_ = slack * (1 + 4 * kEps);
+  den_low_ = std::fabs(den_) - den_error_;
+  steep_ = den_low_ > kMinCos * std::sqrt(dot(n, n)) * plane.normal_length;
+}
+
+double GapsTo::numerator(Vec3 y, double& error) const {
+  const Vec3 w = y - plane_.origin;
+  const Vec3 aw = abs3(w);
+  error = 4 * kEps * dot(aw, a_normal_) + (1 + 2 * kEps) * (aw.x + aw.y + aw.z) * plane_.error;
+  return dot(w, plane_.normal);
+}
+
+double GapsTo::gap(Vec3 y) const {
+  if (!(gap_den_ > 0)) return std::numeric_limits<double>::infinity();
+  double error = 0;
+  const double num = (std::fabs(numerator(y, error)) + error) * (1 + 4 * kEps) + kTiny;
+  return up(num * n_length_ / gap_den_ * (1 + 4 * kEps));
+}
+
+SignedGap GapsTo::signed_gap(Vec3 y) const {
+  if (!steep_) return {.value = 0, .error = std::numeric_limits<double>::infinity()};
+  double error = 0;
+  const double num = numerator(y, error);
+  const double num_error = error * (1 + 4 * kEps) + kTiny;
+  const double v = num / den_;
+  // |num/den − N/D| ≤ (|num − N| + |num/den|·|den − D|) / |D|, plus the division's rounding.
+  return {.value = v,
+          .error = up((num_error + std::fabs(v) * den_error_) / den_low_ * (1 + 4 * kEps) + 2 * kEps * std::fabs(v))};
 }
 
 }  // namespace boundlod::certify

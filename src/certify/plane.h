@@ -31,23 +31,39 @@ class SideOf {
   int operator()(Vec3 w) const;
   // The computed value and a bound of its error.
   double value(Vec3 w, double& error) const;
+  // The computed value alone: for choices that need no proof (which triangles to try).
+  double raw(Vec3 w) const { return dot(w - a_, m_); }
 
  private:
   Vec3 a_, m_, f_;  // m = fl(n × (b − a)); f per component bounds the error of w's value
 };
 
-// An upper bound of |x − y|, x the point of `plane` on the line through y along n (n exact as
-// given, |n| ≤ n_length). +∞ when n is too close to parallel to the plane (the line meets it far
-// off, or not at all).
-double gap_along(Vec3 y, const Plane& plane, Vec3 n, double n_length);
-
-// The signed distance along n from `plane` to y, in units of |n|: the exact t with y − t·n on
-// the plane, t = (y − o)·N / (n·N), as a computed value and a bound of its error. error is +∞
-// when n is too close to parallel to the plane (as gap_along).
+// Distances along n from one plane to many points y, the denominator n·N bounded once. x is the
+// point of the plane on the line through y along n (n exact as given, |n| ≤ n_length). When n is
+// too close to parallel to the plane (the line meets it far off, or not at all) every gap is +∞.
 struct SignedGap {
   double value = 0, error = 0;
 };
-SignedGap signed_gap(Vec3 y, const Plane& plane, Vec3 n);
+class GapsTo {
+ public:
+  GapsTo(const Plane& plane, Vec3 n, double n_length);
+  // An upper bound of |x − y|.
+  double gap(Vec3 y) const;
+  // The exact t with y − t·n on the plane, t = (y − o)·N / (n·N) (in units of |n|), as a
+  // computed value and a bound of its error (+∞ when too close to parallel).
+  SignedGap signed_gap(Vec3 y) const;
+
+ private:
+  // The computed y − o, (y − o)·N and a bound of that dot's error.
+  double numerator(Vec3 y, double& error) const;
+
+  const Plane& plane_;
+  Vec3 a_normal_;
+  double n_length_;
+  double gap_den_ = 0;  // ≤ |n·N|, rounded down; 0: too close to parallel
+  double den_ = 0, den_error_ = 0, den_low_ = 0;
+  bool steep_ = false;  // signed gaps are given
+};
 
 // |n| rounded up.
 double length_up(Vec3 n);
