@@ -36,6 +36,10 @@ struct CertifyOptions {
   // simplify.h triangle_bounds, plus its float32 rounding). Triangles whose seed is below the
   // running lower bound then need no work at all.
   std::span<const double> a_bounds = {};
+  // Decide and measure: stop as soon as H > give_up_above is proven (`exceeded`, the interval as
+  // it then stands); when the tolerance's interval still holds give_up_above, refine on until H ≤
+  // it is proven too. So the result is upper ≤ give_up_above, or exceeded, or not converged.
+  double give_up_above = std::numeric_limits<double>::infinity();
 };
 
 struct CertifiedDistance {
@@ -45,6 +49,7 @@ struct CertifiedDistance {
   double a_to_b_lower = 0, a_to_b_upper = 0;
   double b_to_a_lower = 0, b_to_a_upper = 0;
   bool converged = true;  // upper − lower ≤ the tolerance
+  bool exceeded = false;  // lower > options.give_up_above: stopped there
   uint64_t splits = 0;    // triangles split (work done)
   uint64_t queries = 0;   // nearest-point queries
   uint64_t covers = 0;    // triangles bounded at once over many of the other side's (cover bound)
@@ -63,7 +68,7 @@ CertifiedDistance certify_one_sided(const Mesh& from, const Mesh& to, const Cert
 // limit is reached undecided.
 bool certify_within(const Mesh& a, const Mesh& b, double limit, const CertifyOptions& options = {});
 
-// b prepared once for many certify_within calls against it (its search tree is built here, not
+// b prepared once for many certify_within / certify_hausdorff calls against it (its search tree is built here, not
 // per call): the one call's --error search certifies many levels against one input. b must
 // outlive it.
 class CertifyTarget {
@@ -76,10 +81,12 @@ class CertifyTarget {
 
  private:
   friend bool certify_within(const Mesh& a, const CertifyTarget& b, double limit, const CertifyOptions& options);
+  friend CertifiedDistance certify_hausdorff(const Mesh& a, const CertifyTarget& b, const CertifyOptions& options);
   std::unique_ptr<Data> data_;
 };
 
-// The same answer as certify_within(a, b's mesh, ...) up to rounding allowances.
+// The same answers as with b's mesh, up to rounding allowances.
 bool certify_within(const Mesh& a, const CertifyTarget& b, double limit, const CertifyOptions& options = {});
+CertifiedDistance certify_hausdorff(const Mesh& a, const CertifyTarget& b, const CertifyOptions& options = {});
 
 }  // namespace boundlod

@@ -13,7 +13,8 @@ Vec3 midpoint(Vec3 a, Vec3 b) { return 0.5 * (a + b); }
 
 }  // namespace
 
-Direction::Direction(const Mesh& from, const TriangleTree& to, double midpoint_slack, std::span<const double> seeds)
+Direction::Direction(const Mesh& from, const TriangleTree& to, double midpoint_slack, std::span<const double> seeds,
+                     double give_up)
     : to_(to), midpoint_slack_(midpoint_slack) {
   // Corners first: their distances give L before any triangle is bounded, so seeded triangles
   // already below it need no bound of their own.
@@ -24,6 +25,7 @@ Direction::Direction(const Mesh& from, const TriangleTree& to, double midpoint_s
       if (at[v].lower >= 0) continue;
       at[v] = query(from.positions[v], hint, 0);
       hint = at[v].triangle;
+      if (lower_ > give_up) return;  // decided: the caller reads lower() only
     }
   heap_.reserve(from.triangles.size());
   for (size_t i = 0; i < from.triangles.size(); ++i) {

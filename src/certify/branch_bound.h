@@ -33,8 +33,10 @@ inline constexpr int kMaxDepth = 40;
 class Direction {
  public:
   // `seeds`: empty, or per triangle of `from` an upper bound already proven for its points'
-  // distance to `to` (the mapping's box bounds for an LOD against its input).
-  Direction(const Mesh& from, const TriangleTree& to, double midpoint_slack, std::span<const double> seeds = {});
+  // distance to `to` (the mapping's box bounds for an LOD against its input). Once L exceeds
+  // `give_up` the construction stops: only lower() is then meaningful (h > give_up is proven).
+  Direction(const Mesh& from, const TriangleTree& to, double midpoint_slack, std::span<const double> seeds = {},
+            double give_up = HUGE_VAL);
 
   double lower() const { return lower_; }
   // The largest U still in the queue (−∞ when empty).

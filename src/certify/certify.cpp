@@ -44,18 +44,31 @@ double tolerance_at(const CertifyOptions& o, const Setup& s, double lower) {
 
 struct Outcome {
   bool converged = true;
-  bool exceeded = false;  // decision mode: a point farther than the limit was found
+  bool exceeded = false;  // a point farther than the limit (or give_up_above) was found
 };
 
+double lower_of(const std::vector<certify::Direction*>& dirs) {
+  double lower = 0;
+  for (const auto* d : dirs) lower = std::max(lower, d->lower());
+  return lower;
+}
+
+double upper_of(const std::vector<certify::Direction*>& dirs) {
+  double upper = 0;
+  for (const auto* d : dirs) upper = std::max(upper, d->upper());
+  return upper;
+}
+
 // Splits the worst triangle of the worse direction until every U is ≤ the threshold: L +
-// tolerance, or in decision mode the limit (stopping early when L exceeds it).
+// tolerance, or in decision mode the limit (stopping early when L exceeds it, or in either mode
+// give_up_above).
 Outcome run(const std::vector<certify::Direction*>& dirs, const CertifyOptions& o, const Setup& s,
             std::optional<double> limit) {
   Outcome out;
+  const double give_up = limit ? *limit : o.give_up_above;
   for (;;) {
-    double lower = 0;
-    for (const auto* d : dirs) lower = std::max(lower, d->lower());
-    if (limit && lower > *limit) {
+    const double lower = lower_of(dirs);
+    if (lower > give_up) {
       out.exceeded = true;
       return out;
     }
@@ -63,7 +76,11 @@ Outcome run(const std::vector<certify::Direction*>& dirs, const CertifyOptions& 
     certify::Direction* worst = nullptr;
     for (auto* d : dirs)
       if (d->top() > threshold && (!worst || d->top() > worst->top())) worst = d;
-    if (!worst) return out;
+    if (!worst) {
+      // Triangles kept at the depth limit are out of the queue but may still be above it.
+      out.converged = upper_of(dirs) <= threshold;
+      return out;
+    }
     // The budget counts splits only: covers and deferred bounds are at most one per item.
     uint64_t splits = 0;
     for (const auto* d : dirs) splits += d->splits();
@@ -75,31 +92,26 @@ Outcome run(const std::vector<certify::Direction*>& dirs, const CertifyOptions& 
   }
 }
 
-CertifiedDistance certify_directions(const Mesh& a, const Mesh& b, const CertifyOptions& o, bool both) {
-  if (!o.a_bounds.empty() && o.a_bounds.size() != a.triangles.size())
-    throw std::invalid_argument("certify: a_bounds must have one entry per triangle of a");
-  CertifiedDistance r;
-  const bool a_has = !a.triangles.empty(), b_has = !b.triangles.empty();
-  if (!a_has || !b_has) {
-    // A surface is at distance ∞ from an empty one (nothing is near it); empty from anything: 0.
-    r.a_to_b_lower = r.a_to_b_upper = a_has ? HUGE_VAL : 0;
-    if (both) r.b_to_a_lower = r.b_to_a_upper = b_has ? HUGE_VAL : 0;
-    r.lower = std::max(r.a_to_b_lower, r.b_to_a_lower);
-    r.upper = std::max(r.a_to_b_upper, r.b_to_a_upper);
-    return r;
-  }
-  const Setup s = setup_for(a, b);
-  const certify::TriangleTree tree_b(b, s.abs_error);
-  std::optional<certify::TriangleTree> tree_a;
-  certify::Direction ab(a, tree_b, s.midpoint_slack, o.a_bounds);
-  std::optional<certify::Direction> ba;
-  std::vector<certify::Direction*> dirs{&ab};
-  if (both) {
-    tree_a.emplace(a, s.abs_error);
-    ba.emplace(b, *tree_a, s.midpoint_slack);
-    dirs.push_back(&*ba);
-  }
+// Value mode; with give_up_above, decision mode after it while the interval holds that limit.
+Outcome run_value(const std::vector<certify::Direction*>& dirs, const CertifyOptions& o, const Setup& s) {
   const Outcome out = run(dirs, o, s, std::nullopt);
+  if (out.exceeded || !out.converged || !(upper_of(dirs) > o.give_up_above)) return out;
+  return run(dirs, o, s, o.give_up_above);
+}
+
+CertifiedDistance empty_sides(bool a_has, bool b_has, bool both, double give_up) {
+  // A surface is at distance ∞ from an empty one (nothing is near it); empty from anything: 0.
+  CertifiedDistance r;
+  r.a_to_b_lower = r.a_to_b_upper = a_has ? HUGE_VAL : 0;
+  if (both) r.b_to_a_lower = r.b_to_a_upper = b_has ? HUGE_VAL : 0;
+  r.lower = std::max(r.a_to_b_lower, r.b_to_a_lower);
+  r.upper = std::max(r.a_to_b_upper, r.b_to_a_upper);
+  r.exceeded = r.lower > give_up;
+  return r;
+}
+
+CertifiedDistance result_of(const certify::Direction& ab, const certify::Direction* ba, const Outcome& out) {
+  CertifiedDistance r;
   r.a_to_b_lower = ab.lower();
   r.a_to_b_upper = ab.upper();
   r.splits = ab.splits();
@@ -115,25 +127,71 @@ CertifiedDistance certify_directions(const Mesh& a, const Mesh& b, const Certify
   r.lower = std::max(r.a_to_b_lower, r.b_to_a_lower);
   r.upper = std::max(r.a_to_b_upper, r.b_to_a_upper);
   r.converged = out.converged;
+  r.exceeded = out.exceeded;
   return r;
+}
+
+// b's tree given (built for Setup s); a's built here when both directions are wanted.
+CertifiedDistance certify_directions(const Mesh& a, const Mesh& b, const certify::TriangleTree& tree_b, const Setup& s,
+                                     const CertifyOptions& o, bool both) {
+  certify::Direction ab(a, tree_b, s.midpoint_slack, o.a_bounds, o.give_up_above);
+  if (ab.lower() > o.give_up_above) {
+    // Decided while its corners were queried: the intervals are not (upper stays +∞).
+    CertifiedDistance r;
+    r.lower = r.a_to_b_lower = ab.lower();
+    r.upper = r.a_to_b_upper = HUGE_VAL;
+    r.queries = ab.queries();
+    r.exceeded = true;
+    return r;
+  }
+  std::optional<certify::TriangleTree> tree_a;
+  std::optional<certify::Direction> ba;
+  std::vector<certify::Direction*> dirs{&ab};
+  if (both) {
+    tree_a.emplace(a, s.abs_error);
+    ba.emplace(b, *tree_a, s.midpoint_slack, std::span<const double>{}, o.give_up_above);
+    dirs.push_back(&*ba);
+  }
+  if (ba && ba->lower() > o.give_up_above) {
+    CertifiedDistance r = result_of(ab, nullptr, Outcome{.converged = true, .exceeded = true});  // ab's is whole
+    r.b_to_a_lower = ba->lower();
+    r.b_to_a_upper = r.upper = HUGE_VAL;
+    r.lower = std::max(r.lower, ba->lower());
+    r.queries += ba->queries();
+    return r;
+  }
+  return result_of(ab, ba ? &*ba : nullptr, run_value(dirs, o, s));
+}
+
+CertifiedDistance certify_meshes(const Mesh& a, const Mesh& b, const CertifyOptions& o, bool both) {
+  if (!o.a_bounds.empty() && o.a_bounds.size() != a.triangles.size())
+    throw std::invalid_argument("certify: a_bounds must have one entry per triangle of a");
+  const bool a_has = !a.triangles.empty(), b_has = !b.triangles.empty();
+  if (!a_has || !b_has) return empty_sides(a_has, b_has, both, o.give_up_above);
+  const Setup s = setup_for(a, b);
+  return certify_directions(a, b, certify::TriangleTree(b, s.abs_error), s, o, both);
 }
 
 }  // namespace
 
 CertifiedDistance certify_hausdorff(const Mesh& a, const Mesh& b, const CertifyOptions& options) {
-  return certify_directions(a, b, options, true);
+  return certify_meshes(a, b, options, true);
 }
 
 CertifiedDistance certify_one_sided(const Mesh& from, const Mesh& to, const CertifyOptions& options) {
-  return certify_directions(from, to, options, false);
+  return certify_meshes(from, to, options, false);
 }
 
 namespace {
 
 bool within(const Mesh& a, const Mesh& b, const certify::TriangleTree& tree_b, const Setup& s, double limit,
             const CertifyOptions& options) {
+  // A point farther than the limit found among either side's corners decides it at once.
+  certify::Direction ab(a, tree_b, s.midpoint_slack, options.a_bounds, limit);
+  if (ab.lower() > limit) return false;
   const certify::TriangleTree tree_a(a, s.abs_error);
-  certify::Direction ab(a, tree_b, s.midpoint_slack, options.a_bounds), ba(b, tree_a, s.midpoint_slack);
+  certify::Direction ba(b, tree_a, s.midpoint_slack, {}, limit);
+  if (ba.lower() > limit) return false;
   const Outcome out = run({&ab, &ba}, options, s, limit);
   return !out.exceeded && out.converged;
 }
@@ -176,6 +234,15 @@ bool certify_within(const Mesh& a, const CertifyTarget& b, double limit, const C
   if (trivially(a, d.mesh, limit, options, answer)) return answer;
   if (certify::max_abs_coordinate(a, a) > d.capacity) return certify_within(a, d.mesh, limit, options);
   return within(a, d.mesh, d.tree, setup_at(d.capacity), limit, options);
+}
+
+CertifiedDistance certify_hausdorff(const Mesh& a, const CertifyTarget& b, const CertifyOptions& options) {
+  const CertifyTarget::Data& d = *b.data_;
+  if (a.triangles.empty() || d.mesh.triangles.empty() || certify::max_abs_coordinate(a, a) > d.capacity)
+    return certify_hausdorff(a, d.mesh, options);
+  if (!options.a_bounds.empty() && options.a_bounds.size() != a.triangles.size())
+    throw std::invalid_argument("certify: a_bounds must have one entry per triangle of a");
+  return certify_directions(a, d.mesh, d.tree, setup_at(d.capacity), options, true);
 }
 
 }  // namespace boundlod

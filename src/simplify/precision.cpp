@@ -152,11 +152,15 @@ Level extract_level(const ProgressiveMesh& pm, const LevelOptions& options) {
       auto far = std::partition_point(pm.collapses.begin() + proved, pm.collapses.end(),
                                       [&](const CollapseRecord& c) { return c.bound <= reach; });
       const size_t last = std::min(steps, static_cast<size_t>(far - pm.collapses.begin()));
-      const size_t found = detail::search_certified(pm, proved, last, options.max_error, options.precision);
-      Level level = level_at(pm, found, options);
-      // certify_within proved H ≤ max_error for a searched level even when the 1 % interval of
-      // certify_hausdorff ends just above it.
-      if (found > proved) level.bound = std::min(level.bound, options.max_error);
+      const detail::CertifiedLevel found =
+          detail::search_certified(pm, proved, last, options.max_error, options.precision);
+      if (found.steps == proved) return level_at(pm, proved, options);
+      // The search certified this level as it is stored (the same extraction and rounding).
+      LevelOptions uncertified = options;
+      uncertified.certify = false;
+      Level level = level_at(pm, found.steps, uncertified);
+      level.certified_bound = found.upper;
+      level.bound = std::min(level.bound, found.upper);
       return level;
     }
     steps = std::min(steps, proved);

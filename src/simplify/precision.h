@@ -53,7 +53,12 @@ std::vector<double> stored_triangle_bounds(const ProgressiveMesh& pm, size_t ste
 // The certified upper bound (1 % tolerance) of H(stored level, pm.base), seeded with `seeds`.
 double certified_upper(const Mesh& stored, const Mesh& input, std::span<const double> seeds);
 // The coarsest level in (proved, last] found certified within e (proved when none is), by the
-// search described in stored_level.cpp.
-size_t search_certified(const ProgressiveMesh& pm, size_t proved, size_t last, double e, Precision precision);
+// search described in stored_level.cpp, with its certified upper bound (+∞ for `proved`: the
+// mapping proved it, nothing was certified).
+struct CertifiedLevel {
+  size_t steps = 0;
+  double upper = 0;
+};
+CertifiedLevel search_certified(const ProgressiveMesh& pm, size_t proved, size_t last, double e, Precision precision);
 
 }  // namespace boundlod::detail

@@ -56,10 +56,13 @@ double certified_upper(const Mesh& stored, const Mesh& input, std::span<const do
 // input than a finer one), so no search short of certifying every level finds the coarsest one
 // within e. This one bisects as if it were monotone: it keeps the last level proven within e
 // and halves the interval of unknown levels, so it costs at most log2(last − proved)
-// certify_within calls; it can miss a coarser certifiable level beyond a failing probe (measured in
-// docs/certify.md).
-size_t search_certified(const ProgressiveMesh& pm, size_t proved, size_t last, double e, Precision precision) {
-  size_t lo = proved, hi = last;  // lo: within e (by the mapping or certified); (lo, hi]: unknown
+// certifications; it can miss a coarser certifiable level beyond a failing probe (measured in
+// docs/certify.md). A probe measures the level (1 % tolerance) and gives up as soon as a point
+// farther than e is found, so the level found comes with its certified bound: it is not
+// certified again.
+CertifiedLevel search_certified(const ProgressiveMesh& pm, size_t proved, size_t last, double e, Precision precision) {
+  CertifiedLevel found{.steps = proved, .upper = std::numeric_limits<double>::infinity()};
+  size_t hi = last;  // found.steps: within e (by the mapping or certified); (found.steps, hi]: unknown
   // Fine levels (e ≈ 0.1 % of the diagonal) fail probe after probe at the work limit, each costing
   // it in full, and the range left after a few failures is small: stop after kMaxFailures in a row.
   constexpr int kMaxFailures = 4;
@@ -67,20 +70,23 @@ size_t search_certified(const ProgressiveMesh& pm, size_t proved, size_t last, d
   // collapse removes about two): stop when the unknown range is that small.
   constexpr double kResolution = 0.01;
   const CertifyTarget input(pm.base);  // its tree built once for every probe
-  double lo_triangles = static_cast<double>(pm.base.triangles.size()) - 2.0 * static_cast<double>(lo);
+  double lo_triangles = static_cast<double>(pm.base.triangles.size()) - 2.0 * static_cast<double>(proved);
   int failures = 0;
-  while (lo < hi && failures < kMaxFailures && 2.0 * static_cast<double>(hi - lo) > kResolution * lo_triangles) {
-    const size_t mid = lo + (hi - lo + 1) / 2;
+  while (found.steps < hi && failures < kMaxFailures &&
+         2.0 * static_cast<double>(hi - found.steps) > kResolution * lo_triangles) {
+    const size_t mid = found.steps + (hi - found.steps + 1) / 2;
     const Mesh level = extract_steps(pm, mid);
     const double rounding = precision == Precision::Float32 ? positions_rounding(level.positions) : 0;
     const std::vector<double> seeds = stored_triangle_bounds(pm, mid, rounding);
     const Mesh stored = stored_mesh(level, precision);
-    if (certify_within(stored, input, e,
-                       {.tolerance = 0,
-                        .relative_tolerance = 0.01,
-                        .max_splits = split_budget(stored, pm.base),
-                        .a_bounds = seeds})) {
-      lo = mid;
+    const CertifiedDistance d = certify_hausdorff(stored, input,
+                                                  {.tolerance = 0,
+                                                   .relative_tolerance = 0.01,
+                                                   .max_splits = split_budget(stored, pm.base),
+                                                   .a_bounds = seeds,
+                                                   .give_up_above = e});
+    if (d.upper <= e) {
+      found = {.steps = mid, .upper = d.upper};
       lo_triangles = static_cast<double>(stored.triangles.size());
       failures = 0;
     } else {
@@ -88,7 +94,7 @@ size_t search_certified(const ProgressiveMesh& pm, size_t proved, size_t last, d
       ++failures;
     }
   }
-  return lo;
+  return found;
 }
 
 }  // namespace boundlod::detail

@@ -159,6 +159,34 @@ TEST(Certify, RandomSoupsAreBracketedByTheBruteForce) {
         EXPECT_FALSE(certify_within(a, b, h.value * (1 - 1e-6), options));
       }
       EXPECT_TRUE(certify_within(a, b, d.upper * 1.02 + 1e-9, options));
+
+      // Decide and measure: far below the truth it gives up (lower above the limit, and still ≤
+      // the truth); above the certified value it measures; near the truth it decides either way,
+      // soundly (or runs out of work, then proves nothing).
+      const CertifyTarget target(b);
+      for (const double limit : {h.value * 0.5, h.value * (1 - 1e-6), d.upper, d.upper * 1.02 + 1e-9}) {
+        CertifyOptions o = options;
+        o.max_splits = 2'000;  // near the truth a decision can take long: then it proves nothing
+        o.give_up_above = limit;
+        // Through b's mesh, or a prepared target (its allowances are for twice the coordinates).
+        const CertifiedDistance g = round % 2 ? certify_hausdorff(a, b, o) : certify_hausdorff(a, target, o);
+        EXPECT_LE(g.lower, h.value + h.spacing + 1e-9);
+        if (g.exceeded) {
+          EXPECT_GT(g.lower, limit);
+        } else {
+          EXPECT_GE(g.upper, h.value);
+          if (g.converged) {
+            EXPECT_LE(g.upper, limit) << "limit " << limit << " h " << h.value;
+          }
+        }
+        if (h.value > 1e-6 && limit == h.value * 0.5) {
+          EXPECT_TRUE(g.exceeded);
+        }
+        if (limit > d.upper) {
+          EXPECT_FALSE(g.exceeded);
+          EXPECT_TRUE(g.converged);
+        }
+      }
       splits += d.splits;
       ++pairs;
     }
