@@ -164,7 +164,7 @@ bool odd_over_centroid(const Piece& q, const TriangleTree& to, const std::vector
   for (uint32_t c : meeting) {
     const Corners& w = to.corners(c);
     int pos = 0, neg = 0, zero = 0;
-    for (size_t j = 0; j < 3; ++j) {
+    for (size_t j = 0; j < 3 && !(pos > 0 && neg > 0); ++j) {
       const int o = orient_along(w[j], w[next(j)], t, q.n);
       (o > 0 ? pos : o < 0 ? neg : zero) += 1;
     }
