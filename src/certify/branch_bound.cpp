@@ -20,10 +20,10 @@ Direction::Direction(const Mesh& from, const TriangleTree& to, double midpoint_s
   // already below it need no bound of their own.
   std::vector<Nearest> at(from.positions.size(), Nearest{.lower = -1, .triangle = 0});
   uint32_t hint = 0;
-  for (const Tri& t : from.triangles)
-    for (uint32_t v : t) {
+  for (uint32_t i = 0; i < from.triangles.size(); ++i)
+    for (uint32_t v : from.triangles[i]) {
       if (at[v].lower >= 0) continue;
-      at[v] = query(from.positions[v], hint, 0);
+      at[v] = query(from.positions[v], hint, 0, i);
       hint = at[v].triangle;
       if (lower_ > give_up) return;  // decided: the caller reads lower() only
     }
@@ -36,7 +36,8 @@ Direction::Direction(const Mesh& from, const TriangleTree& to, double midpoint_s
               .nearest = {at[t[0]].triangle, at[t[1]].triangle, at[t[2]].triangle},
               .candidates = {},
               .candidate_count = 0,
-              .depth = 0};
+              .depth = 0,
+              .root = static_cast<uint32_t>(i)};
     if (!seeds.empty() && seeds[i] <= lower_) {
       item.upper = seeds[i];  // never split: the driver stops at a threshold ≥ L
       item.candidates[0] = item.nearest[0];
@@ -53,11 +54,14 @@ Direction::Direction(const Mesh& from, const TriangleTree& to, double midpoint_s
   std::make_heap(heap_.begin(), heap_.end(), lower_priority);
 }
 
-Nearest Direction::query(Vec3 p, uint32_t hint, double slack) {
+Nearest Direction::query(Vec3 p, uint32_t hint, double slack, uint32_t root) {
   ++queries_;
   const Nearest n = to_.nearest(p, hint);
   // p is within `slack` of a point of `from`, which is then at least n.lower − slack from `to`.
-  lower_ = std::max(lower_, n.lower - slack);
+  if (n.lower - slack > lower_) {
+    lower_ = n.lower - slack;
+    witness_ = {.point = p, .slack = slack, .triangle = root};
+  }
   return n;
 }
 
@@ -127,7 +131,7 @@ void Direction::refine_top(double threshold) {
     p.probed = true;
     const Vec3 g = (1.0 / 3) * (p.corners[0] + p.corners[1] + p.corners[2]);
     // g is within the item's slack plus its own rounding (≤ 2 midpoint slacks) of the surface.
-    const uint32_t ng = query(g, p.nearest[0], up(p.slack + 2 * midpoint_slack_)).triangle;
+    const uint32_t ng = query(g, p.nearest[0], up(p.slack + 2 * midpoint_slack_), p.root).triangle;
     const double before = p.upper;
     std::array<uint32_t, kMaxCandidates + 1> extra{};
     extra[0] = ng;
@@ -166,8 +170,8 @@ void Direction::split(const Item& p) {
   const Vec3 a = p.corners[0], b = p.corners[1], c = p.corners[2];
   const Vec3 ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
   const uint32_t na = p.nearest[0], nb = p.nearest[1], nc = p.nearest[2];
-  const uint32_t nab = query(ab, na, slack).triangle, nbc = query(bc, nb, slack).triangle,
-                 nca = query(ca, nc, slack).triangle;
+  const uint32_t nab = query(ab, na, slack, p.root).triangle, nbc = query(bc, nb, slack, p.root).triangle,
+                 nca = query(ca, nc, slack, p.root).triangle;
   // A child's points are within δ of its parent's, so the parent's U + δ also holds for it; its
   // own bound waits until it is taken (refine_top).
   const double parent = up(p.upper + midpoint_slack_);
@@ -184,7 +188,8 @@ void Direction::split(const Item& p) {
           .depth = static_cast<uint8_t>(p.depth + 1),
           .probed = false,
           .covered = false,
-          .bounded = false});
+          .bounded = false,
+          .root = p.root});
   }
 }
 

@@ -50,6 +50,14 @@ class Direction {
   uint64_t splits() const { return splits_; }
   uint64_t queries() const { return queries_; }
   uint64_t covers() const { return covers_; }
+  // The point whose distance gave L: within `slack` of triangle `triangle` of `from`, at least
+  // L + slack from `to` (set once L > 0).
+  struct Witness {
+    Vec3 point;
+    double slack = 0;
+    uint32_t triangle = 0;
+  };
+  const Witness& witness() const { return witness_; }
 
  private:
   struct Item {
@@ -63,12 +71,13 @@ class Direction {
     bool probed = false;   // its centroid's nearest triangle is among the candidates
     bool covered = false;  // the cover bound was tried
     bool bounded = true;   // upper is its own (not yet: its parent's, candidates its parent's)
+    uint32_t root = 0;     // the triangle of `from` it is part of
   };
   static bool lower_priority(const Item& a, const Item& b) { return a.upper < b.upper; }
   void bound_item(Item& item, std::span<const uint32_t> extra);
   void push(Item item);
   void split(const Item& p);
-  Nearest query(Vec3 p, uint32_t hint, double slack);
+  Nearest query(Vec3 p, uint32_t hint, double slack, uint32_t root);
 
   bool try_cover(Item& item, double threshold);
 
@@ -80,6 +89,7 @@ class Direction {
   double settled_ = 0;  // largest U of the triangles settled below L (push)
   std::vector<Item> heap_;
   uint64_t splits_ = 0, queries_ = 0, covers_ = 0;
+  Witness witness_;
 };
 
 }  // namespace boundlod::certify

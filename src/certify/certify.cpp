@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -131,12 +132,94 @@ CertifiedDistance result_of(const certify::Direction& ab, const certify::Directi
   return r;
 }
 
-// b's tree given (built for Setup s); a's built here when both directions are wanted.
+// Points found farther than a limit from an earlier a (what made those runs give up), kept by a
+// CertifyTarget for the next a: a point of b (b never changes), or a point of a triangle of that
+// a, which still counts when the next a has a triangle with the same corners. Checking a few
+// costs a few queries; the bisection's failing probes are mostly failed again by one of them.
+struct Witness {
+  bool on_b = false;
+  certify::Corners triangle;  // on a: the triangle of a it lies on (within slack)
+  Vec3 point;
+  double slack = 0;
+};
+struct WitnessCache {
+  std::mutex mutex;
+  std::vector<Witness> witnesses;  // newest first
+};
+constexpr size_t kMaxWitnesses = 8;
+
+bool same_corners(const certify::Corners& x, const certify::Corners& y) {
+  for (const Vec3& p : x)
+    if (std::none_of(y.begin(), y.end(), [&](const Vec3& q) { return q.x == p.x && q.y == p.y && q.z == p.z; }))
+      return false;
+  for (const Vec3& q : y)
+    if (std::none_of(x.begin(), x.end(), [&](const Vec3& p) { return q.x == p.x && q.y == p.y && q.z == p.z; }))
+      return false;
+  return true;
+}
+
+bool has_triangle(const certify::TriangleTree& tree, const certify::Corners& t, std::vector<uint32_t>& scratch) {
+  Vec3 lo = t[0], hi = t[0];
+  for (const Vec3& p : t)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  scratch.clear();
+  tree.collect(lo, hi, scratch);
+  return std::any_of(scratch.begin(), scratch.end(), [&](uint32_t c) { return same_corners(tree.corners(c), t); });
+}
+
+// The largest proven lower bound of H from the cached witnesses that still lie on their side
+// (0 when none does).
+double witnessed_lower(const WitnessCache& cache, const certify::TriangleTree& tree_a,
+                       const certify::TriangleTree& tree_b) {
+  double lower = 0;
+  std::vector<uint32_t> scratch;
+  for (const Witness& w : cache.witnesses) {
+    if (!w.on_b && !has_triangle(tree_a, w.triangle, scratch)) continue;
+    const certify::TriangleTree& other = w.on_b ? tree_a : tree_b;
+    lower = std::max(lower, other.nearest(w.point, 0).lower - w.slack);
+  }
+  return lower;
+}
+
+void remember(WitnessCache& cache, Witness w) {
+  cache.witnesses.insert(cache.witnesses.begin(), w);
+  if (cache.witnesses.size() > kMaxWitnesses) cache.witnesses.pop_back();
+}
+
+// b's tree given (built for Setup s); a's built here when both directions are wanted. With a
+// cache (a CertifyTarget's) and a finite give_up_above, its witnesses are tried first and the
+// point that makes this run give up is added.
 CertifiedDistance certify_directions(const Mesh& a, const Mesh& b, const certify::TriangleTree& tree_b, const Setup& s,
-                                     const CertifyOptions& o, bool both) {
+                                     const CertifyOptions& o, bool both, WitnessCache* cache = nullptr) {
+  std::optional<certify::TriangleTree> tree_a;
+  const bool deciding = cache && both && std::isfinite(o.give_up_above);
+  if (deciding) {
+    tree_a.emplace(a, s.abs_error);
+    const std::lock_guard<std::mutex> lock(cache->mutex);
+    const double lower = witnessed_lower(*cache, *tree_a, tree_b);
+    if (lower > o.give_up_above) {
+      CertifiedDistance r;
+      r.lower = lower;
+      r.upper = HUGE_VAL;
+      r.exceeded = true;
+      return r;
+    }
+  }
+  auto record = [&](const certify::Direction& d, bool on_b) {
+    if (!deciding || !(d.lower() > 0)) return;  // L > 0: its witness is set
+    const certify::Direction::Witness& w = d.witness();
+    const Mesh& from = on_b ? b : a;
+    const Tri& t = from.triangles[w.triangle];
+    const std::lock_guard<std::mutex> lock(cache->mutex);
+    remember(*cache, {.on_b = on_b,
+                      .triangle = {from.positions[t[0]], from.positions[t[1]], from.positions[t[2]]},
+                      .point = w.point,
+                      .slack = w.slack});
+  };
   certify::Direction ab(a, tree_b, s.midpoint_slack, o.a_bounds, o.give_up_above);
   if (ab.lower() > o.give_up_above) {
     // Decided while its corners were queried: the intervals are not (upper stays +∞).
+    record(ab, false);
     CertifiedDistance r;
     r.lower = r.a_to_b_lower = ab.lower();
     r.upper = r.a_to_b_upper = HUGE_VAL;
@@ -144,15 +227,15 @@ CertifiedDistance certify_directions(const Mesh& a, const Mesh& b, const certify
     r.exceeded = true;
     return r;
   }
-  std::optional<certify::TriangleTree> tree_a;
   std::optional<certify::Direction> ba;
   std::vector<certify::Direction*> dirs{&ab};
   if (both) {
-    tree_a.emplace(a, s.abs_error);
+    if (!tree_a) tree_a.emplace(a, s.abs_error);
     ba.emplace(b, *tree_a, s.midpoint_slack, std::span<const double>{}, o.give_up_above);
     dirs.push_back(&*ba);
   }
   if (ba && ba->lower() > o.give_up_above) {
+    record(*ba, true);
     CertifiedDistance r = result_of(ab, nullptr, Outcome{.converged = true, .exceeded = true});  // ab's is whole
     r.b_to_a_lower = ba->lower();
     r.b_to_a_upper = r.upper = HUGE_VAL;
@@ -160,7 +243,14 @@ CertifiedDistance certify_directions(const Mesh& a, const Mesh& b, const certify
     r.queries += ba->queries();
     return r;
   }
-  return result_of(ab, ba ? &*ba : nullptr, run_value(dirs, o, s));
+  const CertifiedDistance r = result_of(ab, ba ? &*ba : nullptr, run_value(dirs, o, s));
+  if (r.exceeded) {
+    if (ab.lower() > o.give_up_above)
+      record(ab, false);
+    else if (ba)
+      record(*ba, true);
+  }
+  return r;
 }
 
 CertifiedDistance certify_meshes(const Mesh& a, const Mesh& b, const CertifyOptions& o, bool both) {
@@ -219,12 +309,13 @@ struct CertifyTarget::Data {
   const Mesh& mesh;
   double capacity;
   certify::TriangleTree tree;
+  mutable WitnessCache witnesses{};
 };
 
 CertifyTarget::CertifyTarget(const Mesh& b) {
   const double capacity = 2 * certify::max_abs_coordinate(b, b);
-  data_ = std::make_unique<Data>(
-      Data{.mesh = b, .capacity = capacity, .tree = certify::TriangleTree(b, setup_at(capacity).abs_error)});
+  data_.reset(
+      new Data{.mesh = b, .capacity = capacity, .tree = certify::TriangleTree(b, setup_at(capacity).abs_error)});
 }
 CertifyTarget::~CertifyTarget() = default;
 
@@ -242,7 +333,7 @@ CertifiedDistance certify_hausdorff(const Mesh& a, const CertifyTarget& b, const
     return certify_hausdorff(a, d.mesh, options);
   if (!options.a_bounds.empty() && options.a_bounds.size() != a.triangles.size())
     throw std::invalid_argument("certify: a_bounds must have one entry per triangle of a");
-  return certify_directions(a, d.mesh, d.tree, setup_at(d.capacity), options, true);
+  return certify_directions(a, d.mesh, d.tree, setup_at(d.capacity), options, true, &d.witnesses);
 }
 
 }  // namespace boundlod

@@ -248,5 +248,55 @@ TEST(Certify, CoarseAndFineSpheres) {
   EXPECT_GT(d.splits, 0u);
 }
 
+// A CertifyTarget remembers the points that made earlier runs give up: one on a triangle of a
+// counts again only while a still has that triangle, one on b always counts; and neither ever
+// makes a run give up when the distance is within the limit.
+TEST(Certify, TargetWitnessesDecideAgainOnlyWhereTheyStillLie) {
+  const Mesh b = flat_grid(8, 0);
+  auto lifted = [](Mesh m, uint32_t vertex, double z) {
+    m.positions[vertex].z = z;
+    return m;
+  };
+  const CertifyTarget target(b);
+  CertifyOptions o;
+  o.give_up_above = 0.05;
+  // a's vertex 40 is 0.3 above b: the run gives up, and remembers a point near it.
+  const Mesh a = lifted(flat_grid(8, 0), 40, 0.3);
+  const CertifiedDistance first = certify_hausdorff(a, target, o);
+  EXPECT_TRUE(first.exceeded);
+  EXPECT_GT(first.lower, 0.05);
+  // The same triangles near the peak, another change far from it: decided by the witness alone.
+  const Mesh again = lifted(a, 0, 0.01);
+  const CertifiedDistance second = certify_hausdorff(again, target, o);
+  EXPECT_TRUE(second.exceeded);
+  EXPECT_EQ(second.queries, 0u);  // no search at all
+  EXPECT_GT(second.lower, 0.05);
+  EXPECT_LE(second.lower, 0.3 + 1e-9);
+  // The peak gone: the witness's triangles are gone too, and the distance is within the limit.
+  const Mesh flat = lifted(flat_grid(8, 0), 0, 0.01);
+  const CertifiedDistance third = certify_hausdorff(flat, target, o);
+  EXPECT_FALSE(third.exceeded);
+  EXPECT_TRUE(third.converged);
+  EXPECT_LE(third.upper, 0.05);
+  EXPECT_GE(third.upper, 0.01 * (1 - 1e-9));
+
+  // A witness on b: a misses a corner of b (b's far corner is 1.0 from a's square).
+  const Mesh half = [] {
+    Mesh m = flat_grid(4, 0);
+    for (Vec3& p : m.positions) p = 0.5 * p;
+    return m;
+  }();
+  const CertifyTarget big(b);
+  const CertifiedDistance miss = certify_hausdorff(half, big, o);
+  EXPECT_TRUE(miss.exceeded);
+  const CertifiedDistance miss_again = certify_hausdorff(lifted(half, 0, 0.01), big, o);
+  EXPECT_TRUE(miss_again.exceeded);
+  EXPECT_EQ(miss_again.queries, 0u);
+  // b's own grid covers every point of b: nothing remembered may make it give up.
+  const CertifiedDistance covered = certify_hausdorff(lifted(b, 0, 0.01), big, o);
+  EXPECT_FALSE(covered.exceeded);
+  EXPECT_LE(covered.upper, 0.05);
+}
+
 }  // namespace
 }  // namespace boundlod
