@@ -4,6 +4,7 @@
 target_sources(boundlod PRIVATE
   branch_bound.cpp
   cover.cpp
+  hinge.cpp
   certify.cpp
   plane.cpp
   point_triangle.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "certify/hinge.h"
 #include "certify/round.h"
 
 namespace boundlod::certify {
@@ -87,6 +88,10 @@ void Direction::bound_item(Item& item, std::span<const uint32_t> extra) {
     }
     if (worst < best) best = worst, best_at = k;
   }
+  // A piece over an edge of `to` (two candidates sharing it): the hinge bound (hinge.h).
+  for (size_t i = 0; i < n && !(best < settled); ++i)
+    for (size_t j = i + 1; j < n && !(best < settled); ++j)
+      best = std::min(best, hinge_upper(item.corners, to_, pool[i], pool[j], up(2 * midpoint_slack_)));
   std::swap(pool[0], pool[best_at]);  // the best candidate first: children try it early
   item.candidate_count = static_cast<uint8_t>(std::min<size_t>(n, kMaxCandidates));
   std::copy(pool.begin(), pool.begin() + item.candidate_count, item.candidates.begin());
