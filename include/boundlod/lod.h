@@ -57,6 +57,9 @@ struct LodOptions {
   // search to reach past the mapping's level, pm must run past max(errors) (simplify_part in
   // cmd_lod.cpp runs it to kLodCertifyReach × the largest). False: mapping bounds only.
   bool certify = true;
+  // Scene chains (build_scene_lod_chains): no whole part vanishes onto the others. (A part's own
+  // components follow its progressive mesh: SimplifyOptions::keep_components.)
+  bool keep_components = false;
 };
 
 // How far past the largest requested error a progressive mesh must run for `errors` to find
@@ -85,6 +88,9 @@ struct LodLevel {
   // Fraction of the viewport height the bounding sphere covers at `switch_distance`: the level is
   // used while the coverage is at most this. +infinity for level 0.
   double screen_coverage = std::numeric_limits<double>::infinity();
+  // The part has vanished onto the other parts (build_scene_lod_chains; issue 26): no mesh, no
+  // triangles, from scene_level on. Its bound holds whatever levels the other parts show.
+  bool vanished = false;
   Mesh mesh;  // level 0 is the input mesh itself (with its attributes)
 };
 
@@ -106,6 +112,8 @@ LodChain build_lod_chain(const Mesh& input, const ProgressiveMesh& pm, const Lod
 struct LodPartInput {
   const Mesh* input = nullptr;
   const ProgressiveMesh* pm = nullptr;
+  // Parts vanish only when every part's is the identity (bounds are in each part's coordinates).
+  std::array<double, 16> transform{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
 };
 
 // A scene's chains, one per part, whose halving (or K levels) is of the scene's triangles, shared
@@ -116,7 +124,26 @@ struct LodPartInput {
 // (LodLevel::scene_level), and stops before a level over its own max_bound (relative to its own
 // diagonal). Halving stops at a scene level of at most min_triangles. With `errors`, each part's
 // chain is build_lod_chain's. Each pm must run far enough (simplify with no triangle target).
+//
+// Unless options.keep_components, a whole part may vanish onto the others at a scene level where
+// that is cheaper than collapses (simplify_scene's rule: a removal costs b + D, part_removals),
+// and stays gone at every coarser one. Its chain then ends in a `vanished` level whose bound is
+// D + b_last, rounded up: D the certified distance from all vanished parts' input to the input of
+// the parts that never vanish, b_last the largest bound those parts reach in their chains. That
+// holds for any mix of levels a per-part viewer shows (docs/design.md, "Whole parts in chains").
 std::vector<LodChain> build_scene_lod_chains(const std::vector<LodPartInput>& parts, const LodOptions& options = {});
+
+// A scene level's figures from the chains: the parts kept (not vanished, with triangles), their
+// triangles, and the largest bound of the parts' levels serving it (a vanished part's included).
+struct SceneLevelSummary {
+  uint32_t level = 0;
+  uint32_t parts_kept = 0;
+  uint64_t triangles = 0;
+  double bound = 0;
+};
+std::vector<SceneLevelSummary> scene_levels(const std::vector<const LodChain*>& chains);
+// The index of `chain`'s level serving scene level k (the last that starts at or before it).
+size_t level_serving(const LodChain& chain, size_t k);
 
 // Sum of the triangles of all levels (§7.2: a halving chain stays below 2 × the input).
 uint64_t total_triangles(const LodChain& chain);

@@ -133,6 +133,20 @@ Mesh as_written(const Mesh& m) {
   return r;
 }
 
+std::vector<SceneLevelSummary> scene_summary(const LodScene& scene) {
+  std::vector<const LodChain*> chains;
+  for (const LodPart& p : scene.parts) chains.push_back(&p.chain);
+  return scene_levels(chains);
+}
+
+// Per scene level (file k of --format obj|ply): the parts kept and the largest bound serving it.
+nlohmann::ordered_json scene_levels_json(const LodScene& scene) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const SceneLevelSummary& s : scene_summary(scene))
+    out.push_back({{"level", s.level}, {"triangles", s.triangles}, {"parts_kept", s.parts_kept}, {"bound", s.bound}});
+  return out;
+}
+
 nlohmann::ordered_json report_json(const LodArgs& args, const LodScene& scene,
                                    const std::vector<std::vector<double>>& measured, double seconds) {
   nlohmann::ordered_json parts = nlohmann::ordered_json::array();
@@ -152,7 +166,8 @@ nlohmann::ordered_json report_json(const LodArgs& args, const LodScene& scene,
                                {"bound_relative", l.bound_relative},
                                {"switch_distance", l.switch_distance},
                                {"screen_coverage", number_or_null(l.screen_coverage)}};
-      if (p < measured.size()) j["measured"] = measured[p][l.index];
+      if (l.vanished) j["vanished"] = true;
+      if (p < measured.size()) j["measured"] = number_or_null(measured[p][l.index]);
       levels.push_back(j);
     }
     parts.push_back(
@@ -175,6 +190,7 @@ nlohmann::ordered_json report_json(const LodArgs& args, const LodScene& scene,
           {"input_triangles", input},
           {"total_triangles", total},
           {"seconds", seconds},
+          {"scene_levels", scene_levels_json(scene)},
           {"parts", parts}};
 }
 
@@ -194,13 +210,19 @@ void print_table(const LodScene& scene, const std::vector<std::vector<double>>& 
                "coverage", measured.empty() ? "" : "     measured");
     for (const LodLevel& l : c.levels) {
       // Bounds and switching distances rounded up: a level is good from its distance on.
-      fmt::print("{:>5} {:>10} {:>12} {:>9} {:>12} {:>9}", l.index, l.triangles, rounded_up(l.bound, 5),
+      fmt::print("{:>5} {:>10} {:>12} {:>9} {:>12} {:>9}", l.index, l.vanished ? "vanished" : std::to_string(l.triangles), rounded_up(l.bound, 5),
                  rounded_up(100 * l.bound_relative, 4), rounded_up(l.switch_distance, 5),
                  std::isfinite(l.screen_coverage) ? fmt::format("{:.4g}", l.screen_coverage) : "-");
-      if (p < measured.size()) fmt::print(" {:>12.5g}", measured[p][l.index]);
+      if (p < measured.size())
+        fmt::print(" {:>12}", std::isfinite(measured[p][l.index]) ? fmt::format("{:.5g}", measured[p][l.index]) : "-");
       fmt::print("\n");
     }
   }
+  if (scene.parts.size() < 2) return;
+  fmt::print("scene levels (file k of --format obj|ply):\n{:>5} {:>10} {:>6} {:>12}\n", "level", "triangles", "parts",
+             "bound");
+  for (const SceneLevelSummary& s : scene_summary(scene))
+    fmt::print("{:>5} {:>10} {:>6} {:>12}\n", s.level, s.triangles, s.parts_kept, rounded_up(s.bound, 5));
 }
 
 // glb, obj or ply: --format, else the output's extension. When both are given they must agree;
@@ -282,6 +304,7 @@ LodOptions chain_options(const LodArgs& args) {
   lo.levels = args.levels;
   lo.min_triangles = args.min_triangles;
   lo.certify = !args.no_certify;
+  lo.keep_components = args.keep_components;
   lo.view = {.pixels = args.pixels, .fov_degrees = args.fov, .height_pixels = args.height};
   set_max_bound(lo, args.max_bound);
   return lo;
@@ -374,7 +397,8 @@ void run(const LodArgs& args) {
   });
   if (shared) {
     std::vector<LodPartInput> inputs;
-    for (size_t i = 0; i < scene.parts.size(); ++i) inputs.push_back({.input = &scene.parts[i].mesh, .pm = &pms[i]});
+    for (size_t i = 0; i < scene.parts.size(); ++i)
+      inputs.push_back({.input = &scene.parts[i].mesh, .pm = &pms[i], .transform = scene.parts[i].transform});
     std::vector<LodChain> chains = build_scene_lod_chains(inputs, options);
     for (size_t i = 0; i < chains.size(); ++i) out.parts[i].chain = std::move(chains[i]);
   }
@@ -413,6 +437,11 @@ void run(const LodArgs& args) {
       const Mesh& input = scene.parts[p].mesh;
       for (const LodLevel& l : out.parts[p].chain.levels) {
         mbar.advance(0, out.parts[p].name + " level " + std::to_string(l.index));
+        if (l.vanished) {  // nothing of the part to measure: its bound is the scene's (see scene_levels)
+          measured[p].push_back(std::numeric_limits<double>::quiet_NaN());
+          mbar.advance(1);
+          continue;
+        }
         measured[p].push_back(
             measure_hausdorff(as_written(l.mesh), input, {.sampling = {.samples = args.samples, .seed = 1}}).hausdorff);
         mbar.advance(1);
@@ -476,7 +505,7 @@ void add_lod_command(CLI::App& app, Context& ctx) {
                 "Mapping bounds only: skip certifying each level's distance to the input (faster, looser bounds)");
   add_order_option(cmd, args.order);
   cmd->add_flag("--keep-components", args.keep_components,
-                "Keep every connected component (by default one may vanish once the bound covers it)");
+                "Keep every connected component and every part (by default one may vanish once the bound covers it)");
   cmd->add_flag("--measure", args.measure, "Measure each level's Hausdorff distance to the input (independent)");
   cmd->add_option("--samples", args.samples,
                   "--measure: area-proportional samples per mesh (0: max(1e6, 10 x "

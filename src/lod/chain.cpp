@@ -11,6 +11,8 @@
 #include "boundlod/lod.h"
 #include "boundlod/simplify.h"
 #include "boundlod/stats.h"
+#include "geom/round_up.h"
+#include "simplify/part_removals.h"
 #include "simplify/precision.h"
 #include "simplify/shared_target.h"
 
@@ -193,10 +195,19 @@ LodChain chain_at(const Mesh& input, const ProgressiveMesh& pm, const std::vecto
   return chain;
 }
 
-// Per scene level (after level 0), per part: its steps. Scene targets ⌈N/2⌉, ⌈N/4⌉ … of the
-// scene's N triangles, each met in one bound order (shared_target.h) with every part capped at
-// the steps within its own largest bound; as halving_steps, until `levels` or past min_triangles.
-std::vector<std::vector<size_t>> scene_halving_steps(const std::vector<LodPartInput>& parts, const LodOptions& o) {
+// One scene level of a shared chain: per part its steps (0 for a part gone), and how many parts of
+// the removal order are gone (a prefix: a part that vanishes stays gone at every coarser level).
+struct SceneStep {
+  std::vector<size_t> steps;
+  size_t removed = 0;
+};
+
+// Per scene level (after level 0): scene targets ⌈N/2⌉, ⌈N/4⌉ … of the scene's N triangles, each
+// met in one bound order (shared_target.h), whole parts of `order` vanishing where that is cheaper,
+// with every part capped at the steps within its own largest bound; as halving_steps, until
+// `levels` or past min_triangles.
+std::vector<SceneStep> scene_halving_steps(const std::vector<LodPartInput>& parts, const LodOptions& o,
+                                           const detail::PartRemovalOrder& order) {
   std::vector<const ProgressiveMesh*> pms;
   std::vector<size_t> caps;
   uint64_t n = 0;
@@ -205,21 +216,80 @@ std::vector<std::vector<size_t>> scene_halving_steps(const std::vector<LodPartIn
     caps.push_back(detail::steps_within(*p.pm, largest_bound(o, bbox_diagonal(*p.input))));
     n += p.input->triangles.size();
   }
-  std::vector<std::vector<size_t>> levels;
+  std::vector<SceneStep> levels;
   uint64_t target = n, previous = n;
   while (true) {
     const size_t count = levels.size() + 1;  // levels so far, level 0 included
     if (o.levels ? count >= o.levels : previous <= o.min_triangles) break;
     if (target <= 1) break;
     target = (target + 1) / 2;
-    std::vector<size_t> steps = detail::shared_target_steps(pms, caps, target);
+    const size_t before = levels.empty() ? 0 : levels.back().removed;
+    detail::SharedSteps chosen = detail::shared_target_with_removals(pms, caps, target, order, before);
+    std::vector<uint8_t> gone(parts.size(), 0);
+    for (size_t j = 0; j < chosen.parts_removed; ++j) gone[order.parts[j]] = 1;
     uint64_t reached = 0;
-    for (size_t p = 0; p < parts.size(); ++p) reached += pms[p]->triangles_after[steps[p]];
+    for (size_t p = 0; p < parts.size(); ++p)
+      if (!gone[p]) reached += pms[p]->triangles_after[chosen.steps[p]];
     if (reached >= previous) break;  // the continua cannot go further
-    levels.push_back(std::move(steps));
+    levels.push_back({.steps = std::move(chosen.steps), .removed = chosen.parts_removed});
     previous = reached;
   }
   return levels;
+}
+
+bool is_identity(const std::array<double, 16>& m) {
+  for (int i = 0; i < 16; ++i)
+    if (m[static_cast<size_t>(i)] != (i % 5 == 0 ? 1.0 : 0.0)) return false;
+  return true;
+}
+
+// The largest bound any part's chain may carry: the limit for a vanished part's level, whose bound
+// is set by the other parts (its own diagonal says nothing about it).
+double scene_largest_bound(const std::vector<LodPartInput>& parts, const LodOptions& o) {
+  double largest = 0;
+  for (const LodPartInput& p : parts) largest = std::max(largest, largest_bound(o, bbox_diagonal(*p.input)));
+  return largest;
+}
+
+// The order in which whole parts may vanish (part_removals.h); empty when none may.
+detail::PartRemovalOrder removal_order(const std::vector<LodPartInput>& parts, const LodOptions& o) {
+  if (o.keep_components) return {};
+  std::vector<const Mesh*> meshes;
+  for (const LodPartInput& p : parts) {
+    if (!is_identity(p.transform)) return {};
+    meshes.push_back(p.input);
+  }
+  return detail::part_removal_order(meshes, scene_largest_bound(parts, o));
+}
+
+// Part p's chain over the first `count` scene levels: its levels at those where it gets smaller.
+LodChain part_chain(const LodPartInput& part, size_t p, const std::vector<SceneStep>& levels, size_t count,
+                    const LodOptions& options) {
+  std::vector<size_t> steps;
+  std::vector<uint32_t> scene_levels;
+  uint32_t last = static_cast<uint32_t>(part.input->triangles.size());
+  for (size_t j = 0; j < count; ++j) {
+    const uint32_t t = part.pm->triangles_after[levels[j].steps[p]];
+    if (t >= last) continue;
+    steps.push_back(levels[j].steps[p]), scene_levels.push_back(static_cast<uint32_t>(j + 1)), last = t;
+  }
+  return chain_at(*part.input, *part.pm, steps, scene_levels, options);
+}
+
+// The part's last level: gone from scene level `scene_level` on, within `bound` of the scene's input
+// (raised to the finer levels'); not added over `limit` (the part then keeps its last level).
+void add_vanished_level(LodChain& chain, double bound, uint32_t scene_level, double limit) {
+  LodLevel level;
+  level.bound = std::max(bound, chain.levels.back().bound);
+  if (level.bound > limit) return;
+  level.index = static_cast<uint32_t>(chain.levels.size());
+  level.scene_level = scene_level;
+  level.vanished = true;
+  level.mapping_bound = level.bound;
+  level.bound_relative = chain.bbox_diagonal > 0 ? level.bound / chain.bbox_diagonal : 0;
+  level.switch_distance = switch_distance(level.bound, chain.sphere.radius, chain.view);
+  level.screen_coverage = screen_coverage(level.switch_distance, chain.sphere.radius, chain.view);
+  chain.levels.push_back(std::move(level));
 }
 
 }  // namespace
@@ -246,20 +316,54 @@ std::vector<LodChain> build_scene_lod_chains(const std::vector<LodPartInput>& pa
     for (const LodPartInput& p : parts) chains.push_back(build_lod_chain(*p.input, *p.pm, options));
     return chains;
   }
-  const std::vector<std::vector<size_t>> levels = scene_halving_steps(parts, options);
+  const detail::PartRemovalOrder order = removal_order(parts, options);
+  const std::vector<SceneStep> levels = scene_halving_steps(parts, options, order);
+  const size_t removed = levels.empty() ? 0 : levels.back().removed;
+  std::vector<uint32_t> vanishes_at(parts.size(), 0);  // the scene level a part vanishes at (0: never)
+  for (size_t j = 0, i = 0; j < levels.size(); ++j)
+    for (; i < levels[j].removed; ++i) vanishes_at[order.parts[i]] = static_cast<uint32_t>(j + 1);
+  chains.resize(parts.size());
+  // The parts that stay first: a vanished part's bound is D + the largest bound they reach.
+  double staying = 0;
   for (size_t p = 0; p < parts.size(); ++p) {
-    // The scene levels at which this part gets smaller; it keeps its level for the others.
-    std::vector<size_t> steps;
-    std::vector<uint32_t> scene_levels;
-    uint32_t last = static_cast<uint32_t>(parts[p].input->triangles.size());
-    for (size_t j = 0; j < levels.size(); ++j) {
-      const uint32_t t = parts[p].pm->triangles_after[levels[j][p]];
-      if (t >= last) continue;
-      steps.push_back(levels[j][p]), scene_levels.push_back(static_cast<uint32_t>(j + 1)), last = t;
-    }
-    chains.push_back(chain_at(*parts[p].input, *parts[p].pm, steps, scene_levels, options));
+    if (vanishes_at[p]) continue;
+    chains[p] = part_chain(parts[p], p, levels, levels.size(), options);
+    staying = std::max(staying, chains[p].levels.back().bound);
+  }
+  if (removed == 0) return chains;
+  const double bound = geom::add_up(staying, order.distance[removed - 1]);
+  const double limit = scene_largest_bound(parts, options);
+  for (size_t p = 0; p < parts.size(); ++p) {
+    if (!vanishes_at[p]) continue;
+    chains[p] = part_chain(parts[p], p, levels, vanishes_at[p] - 1, options);
+    add_vanished_level(chains[p], bound, vanishes_at[p], limit);
   }
   return chains;
+}
+
+size_t level_serving(const LodChain& chain, size_t k) {
+  size_t i = 0;
+  while (i + 1 < chain.levels.size() && chain.levels[i + 1].scene_level <= k) ++i;
+  return i;
+}
+
+std::vector<SceneLevelSummary> scene_levels(const std::vector<const LodChain*>& chains) {
+  size_t count = 0;
+  for (const LodChain* c : chains)
+    if (!c->levels.empty()) count = std::max<size_t>(count, c->levels.back().scene_level + 1);
+  std::vector<SceneLevelSummary> out;
+  for (size_t k = 0; k < count; ++k) {
+    SceneLevelSummary s{.level = static_cast<uint32_t>(k), .parts_kept = 0, .triangles = 0, .bound = 0};
+    for (const LodChain* c : chains) {
+      if (c->levels.empty()) continue;
+      const LodLevel& l = c->levels[level_serving(*c, k)];
+      s.bound = std::max(s.bound, l.bound);
+      s.triangles += l.triangles;
+      if (!l.vanished && l.triangles > 0) ++s.parts_kept;
+    }
+    out.push_back(s);
+  }
+  return out;
 }
 
 }  // namespace boundlod

@@ -81,6 +81,7 @@ std::string lod_report_svg(const LodScene& scene, const std::vector<std::vector<
       if (b > 0) ypos = std::min(ypos, b);
     }
     for (const LodLevel& l : c.levels) {
+      if (l.vanished) continue;  // no triangles to place on the axis (a part gone onto the others)
       xmin = std::min<double>(xmin, std::max<uint32_t>(l.triangles, 1));
       if (l.index > 0) ymax = std::max(ymax, l.bound), ypos = std::min(ypos, l.bound);
       if (p < measured.size() && l.index < measured[p].size() && measured[p][l.index] > 0)
@@ -154,13 +155,13 @@ std::string lod_report_svg(const LodScene& scene, const std::vector<std::vector<
       if (b >= ylo) pts += fmt::format("{:.1f},{:.1f} ", to_x(t), to_y(b));
     if (!pts.empty()) s += fmt::format("<polyline stroke=\"{}\" points=\"{}\"/>\n", color, pts);
     for (const LodLevel& l : c.levels)
-      if (l.index > 0 && l.bound >= ylo)
+      if (l.index > 0 && !l.vanished && l.bound >= ylo)
         s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\" stroke=\"none\"/>\n",
                          to_x(l.triangles), to_y(l.bound), color);
     if (p < measured.size()) {
       std::string mpts;
       for (const LodLevel& l : c.levels) {
-        if (l.index >= measured[p].size() || measured[p][l.index] < ylo) continue;
+        if (l.vanished || l.index >= measured[p].size() || !(measured[p][l.index] >= ylo)) continue;
         const double x = to_x(l.triangles), y = to_y(measured[p][l.index]);
         mpts += fmt::format("{:.1f},{:.1f} ", x, y);
         s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"7\" height=\"7\" fill=\"white\" stroke=\"{}\"/>\n",

@@ -268,6 +268,8 @@ Value level_extras(const LodChain& chain, const LodLevel& level, const SceneLeve
   Value::Object o;
   o["boundlod_level"] = Value(static_cast<int>(level.index));
   o["triangles"] = integer(level.triangles);
+  o["scene_level"] = integer(level.scene_level);
+  if (level.vanished) o["vanished"] = Value(true);
   o["bound"] = number(scene.bound);
   o["bound_relative"] = number(level.bound_relative);
   o["mapping_bound"] = number(scene.mapping_bound);
@@ -302,16 +304,20 @@ WriteReport write_lod_glb_to(OutputBatch& batch, const std::filesystem::path& fi
     for (const LodLevel& level : chain.levels) {
       scene_levels.push_back(in_scene(chain, level, stretch));
       const std::string name = (part.name.empty() ? "part" : part.name) + "_lod" + std::to_string(level.index);
-      Vertices v;
-      try {
-        v = build_vertices(level.mesh, report.max_rounding);
-      } catch (const std::range_error& e) {  // nothing is written yet: the file is built in memory
-        throw InputError(file.string(), name, e.what());
-      }
-      const int material = b.material(scene, part.material, level.mesh.has_uvs());
       tinygltf::Node node;
       node.name = detail::valid_utf8(name);
-      node.mesh = b.mesh(name, v, material, level_extras(chain, level, scene_levels.back()));
+      // A vanished part's level is a node without a mesh (glTF allows it; MSFT_lod then draws
+      // nothing for the part): accessors need at least one element.
+      if (!level.vanished) {
+        Vertices v;
+        try {
+          v = build_vertices(level.mesh, report.max_rounding);
+        } catch (const std::range_error& e) {  // nothing is written yet: the file is built in memory
+          throw InputError(file.string(), name, e.what());
+        }
+        const int material = b.material(scene, part.material, level.mesh.has_uvs());
+        node.mesh = b.mesh(name, v, material, level_extras(chain, level, scene_levels.back()));
+      }
       node.extras = level_extras(chain, level, scene_levels.back());
       if (!detail::is_identity(part.transform)) node.matrix.assign(part.transform.begin(), part.transform.end());
       b.model().nodes.push_back(node);
@@ -368,10 +374,10 @@ std::vector<std::filesystem::path> write_lod_levels_to(OutputBatch& batch, const
       part.name = p.name;
       part.material = p.material;
       part.transform = p.transform;
-      // The part's level serving scene level k: the last one that starts at or before it.
-      size_t i = 0;
-      while (i + 1 < p.chain.levels.size() && p.chain.levels[i + 1].scene_level <= k) ++i;
-      part.mesh = p.chain.levels[i].mesh;
+      // The part's level serving scene level k; a part that has vanished is not in the file.
+      const LodLevel& level = p.chain.levels[level_serving(p.chain, k)];
+      if (level.vanished) continue;
+      part.mesh = level.mesh;
       out.parts.push_back(std::move(part));
     }
     const std::filesystem::path path = lod_level_path(file, k);

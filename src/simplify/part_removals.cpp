@@ -14,13 +14,22 @@ bool is_identity(const std::array<double, 16>& m) {
 }  // namespace
 
 PartRemovalOrder part_removal_order(const Scene& scene, double limit) {
+  std::vector<const Mesh*> meshes;
+  for (const Part& part : scene.parts) {
+    if (!is_identity(part.transform)) return {};
+    meshes.push_back(&part.mesh);
+  }
+  return part_removal_order(meshes, limit);
+}
+
+PartRemovalOrder part_removal_order(const std::vector<const Mesh*>& parts, double limit) {
   PartRemovalOrder order;
   std::vector<Vec3> positions;
   std::vector<Tri> triangles;
   std::vector<uint32_t> label, part_of;  // per triangle: its part's label; per label: the part
-  for (size_t k = 0; k < scene.parts.size(); ++k) {
-    const Mesh& m = scene.parts[k].mesh;
-    if (!is_identity(scene.parts[k].transform)) return {};
+  for (size_t k = 0; k < parts.size(); ++k) {
+    if (!parts[k]) continue;
+    const Mesh& m = *parts[k];
     const auto base = static_cast<uint32_t>(positions.size());
     const size_t before = triangles.size();
     positions.insert(positions.end(), m.positions.begin(), m.positions.end());

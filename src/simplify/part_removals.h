@@ -28,5 +28,7 @@ struct PartRemovalOrder {
 // with a transform (the parts' bounds are in their own coordinates, D would be in the scene's).
 // `limit`: the order stops before the first removal whose D exceeds it.
 PartRemovalOrder part_removal_order(const Scene& scene, double limit);
+// The same over the parts' meshes, all in one frame (identity transforms); nullptr: no triangles.
+PartRemovalOrder part_removal_order(const std::vector<const Mesh*>& parts, double limit);
 
 }  // namespace boundlod::detail

@@ -58,16 +58,21 @@ std::vector<size_t> shared_target_steps(const std::vector<const ProgressiveMesh*
 }
 
 SharedSteps shared_target_with_removals(const std::vector<const ProgressiveMesh*>& pms, const std::vector<size_t>& caps,
-                                        uint64_t target, const PartRemovalOrder& removals) {
+                                        uint64_t target, const PartRemovalOrder& removals,
+                                        size_t removed_before) {
   const std::vector<double> bounds = step_bounds(pms);
   const Search search{.pms = pms, .caps = caps, .bounds = bounds};
+  const size_t first = std::min(removed_before, removals.parts.size());
   std::vector<uint8_t> gone(pms.size(), 0);
+  for (size_t j = 0; j < first; ++j) gone[removals.parts[j]] = 1;
   bool reached = false;
   double b = search.smallest(target, gone, reached);
-  double best = reached ? b : std::numeric_limits<double>::infinity();
+  const double base = first ? geom::add_up(b, removals.distance[first - 1]) : b;
+  double best = reached ? base : std::numeric_limits<double>::infinity();
   SharedSteps out;
+  out.parts_removed = first;
   // With the first j parts of the order gone, the scene costs b_j + D_j (part_removals.h).
-  for (size_t j = 1; j <= removals.parts.size(); ++j) {
+  for (size_t j = first + 1; j <= removals.parts.size(); ++j) {
     gone[removals.parts[j - 1]] = 1;
     if (!(removals.distance[j - 1] < best)) break;  // D only grows: no later prefix is cheaper
     bool ok = false;

@@ -29,7 +29,10 @@ struct SharedSteps {
 // As shared_target_steps, also trying each prefix of `removals`: with its first j parts gone, the
 // smallest b at which the others reach the target costs b + D_j (part_removals.h); the cheapest of
 // those that reach it wins (none reaches it: shared_target_steps's closest approach, no removal).
+// `removed_before`: the first this many parts of the order are gone already (a chain's coarser
+// level keeps the finer level's removals), so parts_removed is at least that.
 SharedSteps shared_target_with_removals(const std::vector<const ProgressiveMesh*>& pms, const std::vector<size_t>& caps,
-                                        uint64_t target, const PartRemovalOrder& removals);
+                                        uint64_t target, const PartRemovalOrder& removals,
+                                        size_t removed_before = 0);
 
 }  // namespace boundlod::detail
