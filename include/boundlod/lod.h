@@ -91,6 +91,9 @@ struct LodLevel {
   // The part has vanished onto the other parts (build_scene_lod_chains; issue 26): no mesh, no
   // triangles, from scene_level on. Its bound holds whatever levels the other parts show.
   bool vanished = false;
+  // Vanished: D, the certified distance from every part gone by scene_level to the input of the
+  // parts still there (rounded up); scene_levels adds it to those parts' bounds.
+  double vanish_distance = 0;
   Mesh mesh;  // level 0 is the input mesh itself (with its attributes)
 };
 
@@ -133,8 +136,10 @@ struct LodPartInput {
 // holds for any mix of levels a per-part viewer shows (docs/design.md, "Whole parts in chains").
 std::vector<LodChain> build_scene_lod_chains(const std::vector<LodPartInput>& parts, const LodOptions& options = {});
 
-// A scene level's figures from the chains: the parts kept (not vanished, with triangles), their
-// triangles, and the largest bound of the parts' levels serving it (a vanished part's included).
+// A scene level's figures from the chains (file k of write_lod_levels): the parts kept (not
+// vanished, with triangles), their triangles, and its bound: b, the largest bound of the kept
+// parts' levels serving it, plus (once parts have vanished) the largest vanish_distance of those
+// gone, rounded up; raised to the finer levels' so that it never decreases.
 struct SceneLevelSummary {
   uint32_t level = 0;
   uint32_t parts_kept = 0;

@@ -205,7 +205,9 @@ struct SceneStep {
 // Per scene level (after level 0): scene targets ⌈N/2⌉, ⌈N/4⌉ … of the scene's N triangles, each
 // met in one bound order (shared_target.h), whole parts of `order` vanishing where that is cheaper,
 // with every part capped at the steps within its own largest bound; as halving_steps, until
-// `levels` or past min_triangles.
+// `levels` or past min_triangles. A target below what the scene can reach at all (every part at
+// its cap, every part of `order` gone) asks for that floor instead, so the last level gets there
+// the cheapest way: collapses alone cannot, and removals are chosen only for a reachable target.
 std::vector<SceneStep> scene_halving_steps(const std::vector<LodPartInput>& parts, const LodOptions& o,
                                            const detail::PartRemovalOrder& order) {
   std::vector<const ProgressiveMesh*> pms;
@@ -216,6 +218,11 @@ std::vector<SceneStep> scene_halving_steps(const std::vector<LodPartInput>& part
     caps.push_back(detail::steps_within(*p.pm, largest_bound(o, bbox_diagonal(*p.input))));
     n += p.input->triangles.size();
   }
+  std::vector<uint8_t> removable(parts.size(), 0);
+  for (uint32_t p : order.parts) removable[p] = 1;
+  uint64_t floor = 0;
+  for (size_t p = 0; p < parts.size(); ++p)
+    if (!removable[p]) floor += pms[p]->triangles_after[caps[p]];
   std::vector<SceneStep> levels;
   uint64_t target = n, previous = n;
   while (true) {
@@ -224,7 +231,8 @@ std::vector<SceneStep> scene_halving_steps(const std::vector<LodPartInput>& part
     if (target <= 1) break;
     target = (target + 1) / 2;
     const size_t before = levels.empty() ? 0 : levels.back().removed;
-    detail::SharedSteps chosen = detail::shared_target_with_removals(pms, caps, target, order, before);
+    detail::SharedSteps chosen =
+        detail::shared_target_with_removals(pms, caps, std::max(target, floor), order, before);
     std::vector<uint8_t> gone(parts.size(), 0);
     for (size_t j = 0; j < chosen.parts_removed; ++j) gone[order.parts[j]] = 1;
     uint64_t reached = 0;
@@ -277,11 +285,12 @@ LodChain part_chain(const LodPartInput& part, size_t p, const std::vector<SceneS
 }
 
 // The part's last level: gone from scene level `scene_level` on, within `bound` of the scene's input
-// (raised to the finer levels'); not added over `limit` (the part then keeps its last level).
-void add_vanished_level(LodChain& chain, double bound, uint32_t scene_level, double limit) {
+// (raised to the finer levels'). No max_bound: the level costs nothing to keep in the file, and its
+// bound (the others' coarsest plus D) is over that limit whenever the others reach it.
+void add_vanished_level(LodChain& chain, double bound, double distance, uint32_t scene_level) {
   LodLevel level;
+  level.vanish_distance = distance;
   level.bound = std::max(bound, chain.levels.back().bound);
-  if (level.bound > limit) return;
   level.index = static_cast<uint32_t>(chain.levels.size());
   level.scene_level = scene_level;
   level.vanished = true;
@@ -332,11 +341,10 @@ std::vector<LodChain> build_scene_lod_chains(const std::vector<LodPartInput>& pa
   }
   if (removed == 0) return chains;
   const double bound = geom::add_up(staying, order.distance[removed - 1]);
-  const double limit = scene_largest_bound(parts, options);
   for (size_t p = 0; p < parts.size(); ++p) {
     if (!vanishes_at[p]) continue;
     chains[p] = part_chain(parts[p], p, levels, vanishes_at[p] - 1, options);
-    add_vanished_level(chains[p], bound, vanishes_at[p], limit);
+    add_vanished_level(chains[p], bound, order.distance[levels[vanishes_at[p] - 1].removed - 1], vanishes_at[p]);
   }
   return chains;
 }
@@ -354,13 +362,22 @@ std::vector<SceneLevelSummary> scene_levels(const std::vector<const LodChain*>& 
   std::vector<SceneLevelSummary> out;
   for (size_t k = 0; k < count; ++k) {
     SceneLevelSummary s{.level = static_cast<uint32_t>(k), .parts_kept = 0, .triangles = 0, .bound = 0};
+    double distance = -1;  // the vanished parts' D (none: −1)
     for (const LodChain* c : chains) {
       if (c->levels.empty()) continue;
       const LodLevel& l = c->levels[level_serving(*c, k)];
+      if (l.vanished) {
+        distance = std::max(distance, l.vanish_distance);
+        continue;
+      }
       s.bound = std::max(s.bound, l.bound);
       s.triangles += l.triangles;
-      if (!l.vanished && l.triangles > 0) ++s.parts_kept;
+      if (l.triangles > 0) ++s.parts_kept;
     }
+    // Every kept part is within b of its input both ways, and a vanished part's input within D of
+    // the kept parts' input (docs/design.md, "Whole parts in chains").
+    if (distance >= 0) s.bound = geom::add_up(s.bound, distance);
+    if (!out.empty()) s.bound = std::max(s.bound, out.back().bound);
     out.push_back(s);
   }
   return out;

@@ -1,5 +1,5 @@
 target_sources(boundlod_tests PRIVATE chain_test.cpp blpm_test.cpp gltf_test.cpp cli_test.cpp cli_output_test.cpp
-                                      scene_units_test.cpp scene_chain_test.cpp)
+                                      scene_units_test.cpp scene_chain_test.cpp scene_vanish_test.cpp)
 # Reading the GLB back (tinygltf's implementation is in Debian's shared library).
 target_link_libraries(boundlod_tests PRIVATE TinyGLTF::TinyGLTF)
 target_include_directories(boundlod_tests SYSTEM PRIVATE /usr/include/stb)

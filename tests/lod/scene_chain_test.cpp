@@ -48,7 +48,10 @@ TEST(SceneChains, SharedTargetsReachTheSceneHalvingAndBeatPerPartChains) {
   const Mesh input = merge_parts(scene);
   std::vector<ProgressiveMesh> pms;
   for (const Part& p : scene.parts) pms.push_back(simplify(p.mesh, {.certify = false}).pm);  // whole continua
-  const LodOptions lo{.max_bound_relative = std::numeric_limits<double>::infinity(), .certify = false};
+  // Every part kept: the shared target against per-part halving alone (parts that vanish:
+  // scene_vanish_test.cpp).
+  const LodOptions lo{
+      .max_bound_relative = std::numeric_limits<double>::infinity(), .certify = false, .keep_components = true};
   std::vector<LodPartInput> inputs;
   std::vector<LodChain> per_part;
   for (size_t p = 0; p < scene.parts.size(); ++p) {

@@ -9,6 +9,8 @@ add_test(NAME ViewServer.ServesThePageAndTheModelOnly
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/server_test.mjs ${viewer_cli_args})
 add_test(NAME ViewerBrowser.LoadsRendersAndSwitchesLevels
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.mjs ${viewer_cli_args})
+add_test(NAME ViewerBrowser.APartThatVanishesDrawsNothing
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/viewer_vanish_test.mjs ${viewer_cli_args})
 add_test(NAME ViewerBrowser.PixelRatioTwoDrawsTheCssPixelLevel
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/viewer_dpr_test.mjs ${viewer_cli_args})
 add_test(NAME ViewerBrowser.OpensDroppedAndPickedFilesFromAnyStaticServer
@@ -17,6 +19,7 @@ add_test(NAME ViewerBrowser.SilhouettesWithinPPlusOnePixel
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/silhouette_test.mjs ${viewer_cli_args}
                  --models ${PROJECT_SOURCE_DIR}/../shared/models)
 set_tests_properties(ViewerSelection.MatchesBruteForceProjection ViewServer.ServesThePageAndTheModelOnly
-                     ViewerBrowser.LoadsRendersAndSwitchesLevels ViewerBrowser.PixelRatioTwoDrawsTheCssPixelLevel
+                     ViewerBrowser.LoadsRendersAndSwitchesLevels ViewerBrowser.APartThatVanishesDrawsNothing
+                     ViewerBrowser.PixelRatioTwoDrawsTheCssPixelLevel
                      ViewerBrowser.OpensDroppedAndPickedFilesFromAnyStaticServer
                      ViewerBrowser.SilhouettesWithinPPlusOnePixel PROPERTIES TIMEOUT 300)

@@ -39,7 +39,7 @@ function torus(n, m, R, r, at) {
   return { v, f };
 }
 
-function sphere(n, m, radius, stretch, at) {
+export function sphere(n, m, radius, stretch, at) {
   const v = [[at[0], at[1] + radius, at[2]]], f = [];
   for (let j = 1; j < m; ++j)
     for (let i = 0; i < n; ++i) {
@@ -63,11 +63,15 @@ function sphere(n, m, radius, stretch, at) {
 }
 
 export function writeMultiPartObj(file) {
-  const parts = [
+  return writePartsObj(file, [
     ["torus", torus(48, 24, 1, 0.35, [0, 0, 0])],
     ["ball", sphere(40, 20, 0.55, 1, [2.4, 0.2, 0])],
     ["capsule", sphere(32, 16, 0.3, 3, [-0.6, 1.2, 0.4])],
-  ];
+  ]);
+}
+
+// [[name, {v, f}], …] as OBJ groups; returns the triangle count.
+export function writePartsObj(file, parts) {
   const lines = [];
   let base = 1;
   for (const [name, mesh] of parts) {
@@ -178,7 +182,8 @@ export function lodPartsOfGlb(file) {
       name: node.name.replace(/_lod0$/, ""),
       center: node.extras.sphere_center,
       radius: node.extras.sphere_radius,
-      levels: levels.map((x) => ({ bound: x.bound, triangles: x.triangles, boundRelative: x.bound_relative })),
+      levels: levels.map((x) => ({ bound: x.bound, triangles: x.triangles, boundRelative: x.bound_relative,
+                                   vanished: x.vanished === true })),
     };
   });
 }

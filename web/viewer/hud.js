@@ -39,7 +39,8 @@ function partBlock(i, part, sw, view, copies) {
   if (copies.length > 1) rows.push(["copies", copies.map((l) => `<b style="color:${levelColour(l)}">${l}</b>`).join(" ")]);
   return `<div class="part" data-part="${i}"><div class="part-head"><span class="swatch" style="background:` +
     `${levelColour(sw.current)}"></span><b>${text(part.name)}</b> · level <span class="level">${sw.current}</span> of ` +
-    `${part.levels.length - 1} · ${num(level.triangles)} tris</div><table>` +
+    `${part.levels.length - 1} · ${level.vanished ? "vanished onto the other parts" : `${num(level.triangles)} tris`}` +
+    "</div><table>" +
     rows.map(([k, val]) => `<tr><td>${k}</td><td>${val}</td></tr>`).join("") + "</table></div>";
 }
 

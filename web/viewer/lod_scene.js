@@ -36,6 +36,9 @@ function partFromObjects(name, objects) {
       bound: Number.isFinite(x.bound) ? x.bound : i === 0 ? 0 : Infinity,
       // The bound over the part's bounding-box diagonal, as `lod` reports it (null when unknown).
       boundRelative: Number.isFinite(x.bound_relative) ? x.bound_relative : i === 0 ? 0 : null,
+      // The part has vanished onto the other parts (`lod` on a scene): a node without a mesh, drawn
+      // as nothing, its bound holding whatever levels the other parts show.
+      vanished: x.vanished === true,
       object,
     };
   });
@@ -129,6 +132,16 @@ export function buildInstance(parts, copy) {
     return { part, meshes, current: -1 };
   });
   return { root, switches };
+}
+
+// Per part of an instance, the triangles of the meshes visible now (the scene graph itself, not
+// the files' counts): what the browser tests check a vanished level against.
+export function visibleTriangles(instance) {
+  return instance.switches.map((sw) => {
+    let n = 0;
+    sw.meshes.forEach((object) => object.visible && (n += triangleCount(object)));
+    return n;
+  });
 }
 
 const scratch = new THREE.Sphere();

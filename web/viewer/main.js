@@ -11,7 +11,8 @@ import { wireFileInputs } from "./file_input.js";
 import { text } from "./format.js";
 import { fitDistance } from "./framing.js";
 import { updateHud } from "./hud.js";
-import { buildInstance, disposeParts, partsFromGlb, sceneBox, sceneSphere, setLook, updateInstance } from "./lod_scene.js";
+import { buildInstance, disposeParts, partsFromGlb, sceneBox, sceneSphere, setLook, updateInstance,
+         visibleTriangles } from "./lod_scene.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -185,6 +186,7 @@ function snapshot() {
     triangles: { drawn: stats.drawn, full: stats.full, inView: stats.inView },
     levels: instances[0].switches.map((s) => s.current),
     allLevels: instances.map((inst) => inst.switches.map((s) => s.current)),
+    visibleTriangles: visibleTriangles(instances[0]),
     parts: model.parts.map((p, i) => ({ name: p.name, triangles: p.levels.map((l) => l.triangles),
                                         bounds: p.levels.map((l) => l.bound), radius: p.radius,
                                         distance: instances[0].switches[i].distance })),

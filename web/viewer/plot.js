@@ -72,7 +72,8 @@ export function drawPlot(svg, fullPart, current, allowed) {
   svg.replaceChildren();
   svg.setAttribute("viewBox", `0 0 ${W} ${H}`);
   // Levels without a known bound (not from boundlod) cannot be placed.
-  const shown = fullPart.levels.map((l, i) => ({ ...l, i })).filter((l) => Number.isFinite(l.bound));
+  // A vanished part's level (no triangles) has no place on a log axis either.
+  const shown = fullPart.levels.map((l, i) => ({ ...l, i })).filter((l) => Number.isFinite(l.bound) && l.triangles > 0);
   const positive = shown.map((l) => l.bound).filter((b) => b > 0);
   const minBound = positive.length ? Math.min(...positive) : 1e-9;
   // A bound of 0 (an exactly representable input) is drawn a decade under the smallest one.
