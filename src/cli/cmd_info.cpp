@@ -114,11 +114,12 @@ void print_table(const Scene& scene, const SceneStats& stats) {
   }
 }
 
-// A glTF chain of `boundlod lod` (MSFT_lod): per level, the triangles and the components kept
-// (issue 26: components may vanish within the bound). Empty for any other file.
+// A glTF chain of `boundlod lod` (MSFT_lod): per level, the triangles, the parts and the components
+// kept (issue 26: components and whole parts may vanish within the bound; a vanished part's level
+// has no mesh). Empty for any other file.
 struct LevelComponents {
   uint32_t level = 0;
-  std::size_t triangles = 0, components = 0;
+  std::size_t triangles = 0, parts = 0, components = 0;
 };
 std::vector<LevelComponents> lod_levels(const std::string& file) {
   std::vector<LevelComponents> out;
@@ -129,7 +130,9 @@ std::vector<LevelComponents> lod_levels(const std::string& file) {
     const SceneStats s =
         compute_stats(read_scene(file, {.apply_transforms = true, .weld = true, .warnings = nullptr, .lod_level = k}));
     if (k > 0 && s.total.triangles == out.back().triangles) break;
-    out.push_back({k, s.total.triangles, s.total.components});
+    std::size_t parts = 0;
+    for (const MeshStats& part : s.parts) parts += part.triangles > 0;
+    out.push_back({.level = k, .triangles = s.total.triangles, .parts = parts, .components = s.total.components});
   }
   if (out.size() < 2) out.clear();
   return out;
@@ -169,7 +172,8 @@ void add_info_command(CLI::App& app, Context& ctx) {
       if (!levels.empty()) {
         out["lod_levels"] = nlohmann::ordered_json::array();
         for (const LevelComponents& l : levels)
-          out["lod_levels"].push_back({{"level", l.level}, {"triangles", l.triangles}, {"components", l.components}});
+          out["lod_levels"].push_back(
+              {{"level", l.level}, {"triangles", l.triangles}, {"parts", l.parts}, {"components", l.components}});
       }
       fmt::print("{}\n", json_text(out));
     } else {
@@ -185,7 +189,8 @@ void add_info_command(CLI::App& app, Context& ctx) {
       const std::vector<LevelComponents> levels = lod_levels(file);
       if (!levels.empty()) fmt::print("\nMSFT_lod levels (welded):\n");
       for (const LevelComponents& l : levels)
-        fmt::print("  level {}: {} triangles, {} components kept\n", l.level, l.triangles, l.components);
+        fmt::print("  level {}: {} triangles, {} parts and {} components kept\n", l.level, l.triangles, l.parts,
+                   l.components);
     }
     ctx.exit_code = 0;
   });

@@ -210,7 +210,8 @@ void print_table(const LodScene& scene, const std::vector<std::vector<double>>& 
                "coverage", measured.empty() ? "" : "     measured");
     for (const LodLevel& l : c.levels) {
       // Bounds and switching distances rounded up: a level is good from its distance on.
-      fmt::print("{:>5} {:>10} {:>12} {:>9} {:>12} {:>9}", l.index, l.vanished ? "vanished" : std::to_string(l.triangles), rounded_up(l.bound, 5),
+      fmt::print("{:>5} {:>10} {:>12} {:>9} {:>12} {:>9}", l.index,
+                 l.vanished ? "vanished" : std::to_string(l.triangles), rounded_up(l.bound, 5),
                  rounded_up(100 * l.bound_relative, 4), rounded_up(l.switch_distance, 5),
                  std::isfinite(l.screen_coverage) ? fmt::format("{:.4g}", l.screen_coverage) : "-");
       if (p < measured.size())

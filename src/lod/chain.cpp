@@ -231,8 +231,7 @@ std::vector<SceneStep> scene_halving_steps(const std::vector<LodPartInput>& part
     if (target <= 1) break;
     target = (target + 1) / 2;
     const size_t before = levels.empty() ? 0 : levels.back().removed;
-    detail::SharedSteps chosen =
-        detail::shared_target_with_removals(pms, caps, std::max(target, floor), order, before);
+    detail::SharedSteps chosen = detail::shared_target_with_removals(pms, caps, std::max(target, floor), order, before);
     std::vector<uint8_t> gone(parts.size(), 0);
     for (size_t j = 0; j < chosen.parts_removed; ++j) gone[order.parts[j]] = 1;
     uint64_t reached = 0;

@@ -58,8 +58,7 @@ std::vector<size_t> shared_target_steps(const std::vector<const ProgressiveMesh*
 }
 
 SharedSteps shared_target_with_removals(const std::vector<const ProgressiveMesh*>& pms, const std::vector<size_t>& caps,
-                                        uint64_t target, const PartRemovalOrder& removals,
-                                        size_t removed_before) {
+                                        uint64_t target, const PartRemovalOrder& removals, size_t removed_before) {
   const std::vector<double> bounds = step_bounds(pms);
   const Search search{.pms = pms, .caps = caps, .bounds = bounds};
   const size_t first = std::min(removed_before, removals.parts.size());

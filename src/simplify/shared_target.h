@@ -32,7 +32,6 @@ struct SharedSteps {
 // `removed_before`: the first this many parts of the order are gone already (a chain's coarser
 // level keeps the finer level's removals), so parts_removed is at least that.
 SharedSteps shared_target_with_removals(const std::vector<const ProgressiveMesh*>& pms, const std::vector<size_t>& caps,
-                                        uint64_t target, const PartRemovalOrder& removals,
-                                        size_t removed_before = 0);
+                                        uint64_t target, const PartRemovalOrder& removals, size_t removed_before = 0);
 
 }  // namespace boundlod::detail

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -75,6 +76,70 @@ TEST(LodCli, InfoReportsTheComponentsKeptPerLevel) {
       EXPECT_EQ(levels.back()["components"], 13) << info.out;
     else
       EXPECT_LT(levels.back()["components"], 13) << info.out;
+  }
+}
+
+// A scene whose small parts vanish at the far levels (every bump a part of its own, issue 26):
+// report.json's scene levels, the vanished levels, one file per scene level without the parts
+// gone, and `info` on the GLB counting the parts of each level; --keep-components keeps them all.
+TEST(LodCli, PartsVanishFromTheFarLevelsOfAScene) {
+  const auto dir = test::temp_dir();
+  const Scene scene = make_uneven_scene(8, true);  // 8 spheres and 12 bumps
+  ASSERT_EQ(scene.parts.size(), 20u);
+  write_scene(dir / "scene.obj", scene);
+  ASSERT_EQ(read_scene(dir / "scene.obj").parts.size(), 20u);
+  for (const bool keep : {false, true}) {
+    const std::string name = keep ? "kept" : "free", flags = keep ? " --keep-components" : "";
+    const CliRun r = run_cli(
+        dir, "lod \"" + (dir / "scene.obj").string() + "\" -o \"" + (dir / (name + ".glb")).string() +
+                 "\" --quiet --measure --samples 20000 --report \"" + (dir / (name + ".json")).string() + "\"" + flags);
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    const nlohmann::json j = nlohmann::json::parse(read_bytes(dir / (name + ".json")));
+    const auto& levels = j["scene_levels"];
+    ASSERT_GE(levels.size(), 3u);
+    EXPECT_EQ(levels[0]["parts_kept"], 20);
+    for (size_t k = 1; k < levels.size(); ++k) {
+      EXPECT_LT(levels[k]["triangles"], levels[k - 1]["triangles"]);
+      EXPECT_GE(levels[k]["bound"].get<double>(), levels[k - 1]["bound"].get<double>());
+    }
+    size_t vanished = 0;
+    for (const auto& part : j["parts"])
+      for (const auto& l : part["levels"]) {
+        if (!l.value("vanished", false)) {
+          EXPECT_LE(l["measured"].get<double>(), l["bound"].get<double>() + 1e-12) << l.dump();
+          continue;
+        }
+        ++vanished;
+        EXPECT_EQ(l["triangles"], 0);
+        EXPECT_TRUE(l["measured"].is_null()) << "nothing of the part to measure";
+        EXPECT_NE(part["name"].get<std::string>().find("_bump"), std::string::npos) << part["name"];
+      }
+    const CliRun info = run_cli(dir, "info --json \"" + (dir / (name + ".glb")).string() + "\"");
+    ASSERT_EQ(info.exit_code, 0) << info.out;
+    const nlohmann::json lod_levels = nlohmann::json::parse(info.out)["lod_levels"];
+    ASSERT_GE(lod_levels.size(), 2u) << info.out;
+    EXPECT_EQ(lod_levels[0]["parts"], 20);
+    if (keep) {
+      EXPECT_EQ(vanished, 0u);
+      EXPECT_EQ(levels.back()["parts_kept"], 20);
+      EXPECT_EQ(lod_levels.back()["parts"], 20) << info.out;
+      continue;
+    }
+    std::printf("%zu parts vanish; last scene level: %d parts, %d triangles, bound %.5g\n", vanished,
+                levels.back()["parts_kept"].get<int>(), levels.back()["triangles"].get<int>(),
+                levels.back()["bound"].get<double>());
+    EXPECT_GE(vanished, 1u);
+    EXPECT_EQ(levels.back()["parts_kept"].get<size_t>(), 20 - vanished);
+    EXPECT_EQ(lod_levels.back()["parts"].get<size_t>(), 20 - vanished) << info.out;
+    // One file per scene level: a part that has vanished is not in it.
+    const CliRun objs = run_cli(dir, "lod \"" + (dir / "scene.obj").string() + "\" -o \"" + (dir / "lv.obj").string() +
+                                         "\" --quiet --no-certify --json");
+    ASSERT_EQ(objs.exit_code, 0) << objs.out;
+    const auto& obj_levels = nlohmann::json::parse(objs.out)["scene_levels"];
+    for (size_t k = 0; k < obj_levels.size(); ++k) {
+      const Scene level = read_scene(dir / ("lv_lod" + std::to_string(k) + ".obj"));
+      EXPECT_EQ(level.parts.size(), obj_levels[k]["parts_kept"].get<size_t>()) << "file " << k;
+    }
   }
 }
 

@@ -257,6 +257,31 @@ TEST(LodGlbValidator, TorusChainAndTwoPartSceneHaveNoErrorsOrWarnings) {
   expect_valid({dir / "torus.glb", dir / "two_parts.glb", dir / "textured.glb"}, dir);
 }
 
+// Parts that vanish (issue 26): their last level is a node without a mesh, which glTF allows.
+TEST(LodGlbValidator, SceneWhosePartsVanishHasNoErrorsOrWarnings) {
+  const auto dir = test::temp_dir();
+  const Scene scene = make_uneven_scene(8, true);
+  std::vector<ProgressiveMesh> pms;
+  for (const Part& p : scene.parts) pms.push_back(simplify(p.mesh, {.certify = false}).pm);
+  std::vector<LodPartInput> inputs;
+  for (size_t p = 0; p < scene.parts.size(); ++p) inputs.push_back({.input = &scene.parts[p].mesh, .pm = &pms[p]});
+  std::vector<LodChain> chains = build_scene_lod_chains(inputs, {.certify = false});
+  LodScene lod;
+  size_t vanished = 0;
+  for (size_t p = 0; p < chains.size(); ++p) {
+    vanished += chains[p].levels.back().vanished;
+    lod.parts.push_back(
+        {.name = scene.parts[p].name, .material = "", .transform = Part{}.transform, .chain = std::move(chains[p])});
+  }
+  ASSERT_GE(vanished, 1u);
+  write_lod_glb(dir / "vanish.glb", lod);
+  const tinygltf::Model m = load(dir / "vanish.glb");
+  size_t without_mesh = 0;
+  for (const tinygltf::Node& n : m.nodes) without_mesh += n.mesh < 0;
+  EXPECT_EQ(without_mesh, vanished);
+  expect_valid({dir / "vanish.glb"}, dir);
+}
+
 TEST(LodGlbValidator, BunnyChainHasNoErrorsOrWarnings) {
   BOUNDLOD_REQUIRE_MODEL(bunny, "stanford-bunny.obj");
   const auto dir = test::temp_dir();
