@@ -12,6 +12,7 @@
 #include "boundlod/simplify.h"
 #include "boundlod/stats.h"
 #include "geom/round_up.h"
+#include "mesh/float32.h"
 #include "simplify/part_removals.h"
 #include "simplify/precision.h"
 #include "simplify/shared_target.h"
@@ -244,12 +245,6 @@ std::vector<SceneStep> scene_halving_steps(const std::vector<LodPartInput>& part
   return levels;
 }
 
-bool is_identity(const std::array<double, 16>& m) {
-  for (int i = 0; i < 16; ++i)
-    if (m[static_cast<size_t>(i)] != (i % 5 == 0 ? 1.0 : 0.0)) return false;
-  return true;
-}
-
 // The largest bound any part's chain may carry: the limit for a vanished part's level, whose bound
 // is set by the other parts (its own diagonal says nothing about it).
 double scene_largest_bound(const std::vector<LodPartInput>& parts, const LodOptions& o) {
@@ -263,7 +258,7 @@ detail::PartRemovalOrder removal_order(const std::vector<LodPartInput>& parts, c
   if (o.keep_components) return {};
   std::vector<const Mesh*> meshes;
   for (const LodPartInput& p : parts) {
-    if (!is_identity(p.transform)) return {};
+    if (!detail::is_identity(p.transform)) return {};
     meshes.push_back(p.input);
   }
   return detail::part_removal_order(meshes, scene_largest_bound(parts, o));
