@@ -47,12 +47,15 @@ void run(const ExtractArgs& args) {
                                   {"output", args.output},
                                   {"input_triangles", level.input_triangles},
                                   {"triangles", level.triangles},
+                                  {"parts_removed", level.parts_removed},
                                   {"bound", level.bound},
                                   {"mapping_bound", level.mapping_bound},
                                   {"certified_bound", number_or_null(level.certified_bound)}}));
   else if (!args.quiet)
-    fmt::print("{} -> {}: {} -> {} triangles, guaranteed bound {}\n", args.input, args.output, level.input_triangles,
-               level.triangles, rounded_up(level.bound));
+    fmt::print("{} -> {}: {} -> {} triangles{}, guaranteed bound {}\n", args.input, args.output, level.input_triangles,
+               level.triangles,
+               level.parts_removed ? fmt::format(" ({} parts vanished onto the others)", level.parts_removed) : "",
+               rounded_up(level.bound));
   std::fflush(stdout);
   batch.commit();
 }

@@ -59,6 +59,8 @@ void run(const PmArgs& args) {
     bar.advance(1, part.name);
   });
   bar.finish();
+  // Whole parts may vanish onto the others at extraction (docs/blpm.md, version 5).
+  if (!args.keep_components) file.part_removals = part_removal_order(scene);
   write_pm_file(args.output, file);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (args.json) {
@@ -69,8 +71,10 @@ void run(const PmArgs& args) {
                        {"coarsest_triangles", p.pm.triangles_after.back()},
                        {"collapses", p.pm.collapses.size()},
                        {"coarsest_bound", bound_after(p.pm, p.pm.collapses.size())}});
-    fmt::print("{}\n",
-               json_text(nlohmann::ordered_json{{"output", args.output}, {"seconds", seconds}, {"parts", parts}}));
+    fmt::print("{}\n", json_text(nlohmann::ordered_json{{"output", args.output},
+                                                        {"seconds", seconds},
+                                                        {"part_removals", file.part_removals.size()},
+                                                        {"parts", parts}}));
   } else if (!args.quiet) {
     fmt::print("{} -> {}: {} part(s) in {:.2f} s\n", args.input, args.output, file.parts.size(), seconds);
     for (const PmPart& p : file.parts)

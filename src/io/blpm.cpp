@@ -13,6 +13,7 @@
 #include "boundlod/error.h"
 #include "io/batch_write.h"
 #include "io/readers.h"
+#include "mesh/float32.h"
 #include "simplify/components.h"
 
 namespace boundlod::detail {
@@ -344,15 +345,49 @@ uint64_t fnv1a64(std::string_view bytes) {
   return h;
 }
 
+// Version 5's trailer: the parts that may vanish onto the others, in order, each with D after it.
+void encode_part_removals(Writer& w, const std::vector<PmPartRemoval>& removals) {
+  w.u32(static_cast<uint32_t>(removals.size()));
+  for (const PmPartRemoval& r : removals) w.u32(r.part), w.f64(r.distance);
+}
+
+// Each part of the file at most once, D finite, ≥ 0 and never decreasing, and every transform the
+// identity (D is measured in the parts' own frame, which must be the scene's).
+std::vector<PmPartRemoval> decode_part_removals(Reader& r, const PmFile& file) {
+  const size_t count_at = r.offset();
+  const uint32_t count = r.u32();
+  if (count > file.parts.size())
+    r.fail(count_at, std::to_string(count) + " part removals for " + std::to_string(file.parts.size()) + " parts");
+  r.need(count, 12, "part removals");
+  for (size_t p = 0; p < file.parts.size() && count > 0; ++p)
+    if (!is_identity(file.parts[p].transform))
+      r.fail(count_at, "part removals with part " + std::to_string(p) + "'s transform not the identity");
+  std::vector<PmPartRemoval> out;
+  std::vector<uint8_t> seen(file.parts.size(), 0);
+  for (uint32_t k = 0; k < count; ++k) {
+    const size_t at = r.offset();
+    PmPartRemoval removal{.part = r.u32(), .distance = r.finite()};
+    if (removal.part >= file.parts.size() || seen[removal.part])
+      r.fail(at, "part removal " + std::to_string(k) + " names part " + std::to_string(removal.part) +
+                     (removal.part >= file.parts.size() ? " of " + std::to_string(file.parts.size()) : " again"));
+    if (removal.distance < 0 || (!out.empty() && removal.distance < out.back().distance))
+      r.fail(at + 4, "part removal " + std::to_string(k) + ": distances are ≥ 0 and never decrease");
+    seen[removal.part] = 1;
+    out.push_back(removal);
+  }
+  return out;
+}
+
 std::string encode_blpm(const PmFile& file) {
   Writer payload;
   for (const PmPart& part : file.parts) encode_part(payload, part);
+  if (!file.part_removals.empty()) encode_part_removals(payload, file.part_removals);
   Writer out;
   out.bytes().append(kMagic, 4);
   bool removals = false;
   for (const PmPart& part : file.parts)
     for (const CollapseRecord& c : part.pm.collapses) removals |= is_removal(c);
-  out.u32(removals ? kBlpmRemovalVersion : kVersion);
+  out.u32(!file.part_removals.empty() ? kBlpmPartRemovalVersion : removals ? kBlpmRemovalVersion : kVersion);
   out.u32(static_cast<uint32_t>(file.parts.size()));
   out.u32(0);  // reserved flags
   out.u64(payload.bytes().size());
@@ -370,8 +405,8 @@ PmFile decode_blpm(std::string_view bytes, const std::string& name) {
   if (std::memcmp(bytes.data(), kMagic, 4) != 0) fail(0, "not a .blpm file (magic is not \"BLPM\")");
   Reader header(bytes, 4, name);
   const uint32_t version = header.u32();
-  if (version < 1 || version > kBlpmRemovalVersion)
-    fail(4, "unsupported .blpm version " + std::to_string(version) + " (this reads 1 to 4)");
+  if (version < 1 || version > kBlpmPartRemovalVersion)
+    fail(4, "unsupported .blpm version " + std::to_string(version) + " (this reads 1 to 5)");
   const uint32_t parts = header.u32();
   if (header.u32() != 0) fail(12, "reserved flags are not 0");
   const uint64_t payload = header.u64();
@@ -388,6 +423,7 @@ PmFile decode_blpm(std::string_view bytes, const std::string& name) {
   file.parts.reserve(parts);
   Reader r(bytes, kHeaderBytes, name);
   for (uint32_t i = 0; i < parts; ++i) file.parts.push_back(decode_part(r, i, version));
+  if (version >= kBlpmPartRemovalVersion) file.part_removals = decode_part_removals(r, file);
   if (r.left() != 0) fail(r.offset(), std::to_string(r.left()) + " bytes after the last part");
   return file;
 }
@@ -418,6 +454,10 @@ void write_pm_file(const std::filesystem::path& file, const PmFile& pm) {
     if (!is_affine(pm.parts[i].transform))
       throw UsageError(file.string() + ": part " + std::to_string(i) +
                        ": transform is not affine with finite entries (bottom row 0 0 0 1)");
+  for (size_t i = 0; i < pm.parts.size() && !pm.part_removals.empty(); ++i)
+    if (!detail::is_identity(pm.parts[i].transform))
+      throw UsageError(file.string() + ": part removals need every transform the identity (part " + std::to_string(i) +
+                       " has another)");
   write_file_atomically(file, detail::encode_blpm(pm));
 }
 

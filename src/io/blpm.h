@@ -18,6 +18,8 @@ inline constexpr uint32_t kBlpmVersion = 3;
 // Written instead when a part's continuum has a component removal (removal records); a file
 // without one stays version 3, byte for byte.
 inline constexpr uint32_t kBlpmRemovalVersion = 4;
+// Written when the file has part removals (PmFile::part_removals, a trailer after the parts).
+inline constexpr uint32_t kBlpmPartRemovalVersion = 5;
 std::string encode_blpm(const PmFile& file);
 // Validates everything before use; a problem is an InputError naming `name` and the byte offset.
 PmFile decode_blpm(std::string_view bytes, const std::string& name);

@@ -4,6 +4,10 @@
 #include "boundlod/io.h"
 #include "boundlod/pm_file.h"
 #include "boundlod/stats.h"
+#include "geom/round_up.h"
+#include "mesh/float32.h"
+#include "simplify/part_removals.h"
+#include "simplify/shared_target.h"
 
 namespace boundlod {
 namespace {
@@ -31,9 +35,57 @@ LevelOptions level_options(const PmPart& p, const FileLevelOptions& o, uint64_t 
   return level;
 }
 
+// A target shared as simplify_scene shares it (shared_target.h): one bound order over the parts'
+// continua, a prefix of the file's part removals vanishing where that is cheaper. The level is
+// then within b + D of the input, b the largest bound of the kept parts as stored (part_removals.h).
+FileLevel shared_file_level(const PmFile& file, uint32_t target) {
+  std::vector<const ProgressiveMesh*> pms;
+  std::vector<size_t> caps;
+  detail::PartRemovalOrder order;
+  for (const PmPart& p : file.parts) pms.push_back(&p.pm), caps.push_back(p.pm.collapses.size());
+  for (const PmPartRemoval& r : file.part_removals) order.parts.push_back(r.part), order.distance.push_back(r.distance);
+  const detail::SharedSteps chosen = detail::shared_target_with_removals(pms, caps, target, order);
+  std::vector<uint8_t> gone(file.parts.size(), 0);
+  for (size_t j = 0; j < chosen.parts_removed; ++j) gone[order.parts[j]] = 1;
+  FileLevel out;
+  out.parts_removed = chosen.parts_removed;
+  for (size_t k = 0; k < file.parts.size(); ++k) {
+    const PmPart& p = file.parts[k];
+    out.input_triangles += p.pm.triangles_after.front();
+    if (gone[k]) continue;
+    Level level = level_at(p.pm, chosen.steps[k], {.bake = p.transform});
+    out.bound = std::max(out.bound, level.bound);
+    out.mapping_bound = std::max(out.mapping_bound, with_rounding(level.mapping_bound, level.rounding));
+    out.certified_bound = std::max(out.certified_bound, level.certified_bound);
+    out.triangles += level.triangles;
+    Part part{.name = p.name, .material = p.material, .transform = p.transform, .mesh = std::move(level.mesh)};
+    out.scene.parts.push_back(std::move(part));
+  }
+  if (chosen.parts_removed == 0) return out;
+  const double d = order.distance[chosen.parts_removed - 1];
+  out.bound = geom::add_up(out.bound, d);
+  out.mapping_bound = geom::add_up(out.mapping_bound, d);
+  out.certified_bound = geom::add_up(out.certified_bound, d);
+  return out;
+}
+
 }  // namespace
 
+std::vector<PmPartRemoval> part_removal_order(const Scene& scene) {
+  const detail::PartRemovalOrder order = detail::part_removal_order(scene, std::numeric_limits<double>::infinity());
+  std::vector<PmPartRemoval> out;
+  for (size_t j = 0; j < order.parts.size(); ++j)
+    out.push_back({.part = order.parts[j], .distance = order.distance[j]});
+  return out;
+}
+
 FileLevel extract_file_level(const PmFile& file, const FileLevelOptions& options) {
+  bool identity = true;  // D is in the parts' frame (write_pm_file and the reader insist on it too)
+  for (const PmPart& p : file.parts) identity = identity && detail::is_identity(p.transform);
+  const bool no_limit = !(options.max_error < std::numeric_limits<double>::infinity()) &&
+                        !(options.max_error_of_diagonal < std::numeric_limits<double>::infinity());
+  if (!file.part_removals.empty() && identity && options.target_triangles > 0 && no_limit)
+    return shared_file_level(file, options.target_triangles);
   FileLevel out;
   for (const PmPart& p : file.parts) out.input_triangles += p.pm.triangles_after.front();
   for (const PmPart& p : file.parts) {

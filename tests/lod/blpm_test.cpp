@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include <bit>
 #include <fstream>
@@ -10,6 +11,7 @@
 
 #include "boundlod/error.h"
 #include "boundlod/generate.h"
+#include "boundlod/measure.h"
 #include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
 #include "io/blpm.h"
@@ -125,6 +127,91 @@ TEST(Blpm, Version4StoresRemovalsAndRefusesBadOnes) {
   EXPECT_EQ(detail::encode_blpm(torus_file())[4], 3);
 }
 
+// Every bump of make_uneven_scene a part of its own: parts that may vanish onto the others.
+struct VanishingScene {
+  Scene scene = make_uneven_scene(4, true);  // 4 spheres and 6 bumps
+  PmFile file;
+  VanishingScene() {
+    for (const Part& p : scene.parts)
+      file.parts.push_back(
+          {.name = p.name, .material = "", .transform = p.transform, .pm = simplify(p.mesh, {.certify = false}).pm});
+    file.part_removals = part_removal_order(scene);
+  }
+};
+
+bool refused_with(const std::string& bytes, const std::string& what) {
+  try {
+    detail::decode_blpm(bytes, "t.blpm");
+  } catch (const InputError& e) {
+    return std::string(e.what()).find(what) != std::string::npos;
+  }
+  return false;
+}
+
+TEST(Blpm, Version5StoresPartRemovalsAndRefusesBadOnes) {
+  const VanishingScene v;
+  ASSERT_GE(v.file.part_removals.size(), 6u) << "every bump may vanish";
+  const std::string bytes = detail::encode_blpm(v.file);
+  EXPECT_EQ(bytes[4], 5);  // part removals need version 5
+  const PmFile back = detail::decode_blpm(bytes, "t.blpm");
+  ASSERT_EQ(back.part_removals.size(), v.file.part_removals.size());
+  for (size_t j = 0; j < back.part_removals.size(); ++j) {
+    EXPECT_EQ(back.part_removals[j].part, v.file.part_removals[j].part);
+    EXPECT_EQ(std::bit_cast<uint64_t>(back.part_removals[j].distance),
+              std::bit_cast<uint64_t>(v.file.part_removals[j].distance));
+  }
+  EXPECT_EQ(detail::encode_blpm(back), bytes);
+  // Under version 4 the trailer is bytes after the last part; a version past 5 is unknown.
+  std::string old = bytes, future = bytes;
+  old[4] = 4, future[4] = 6;
+  EXPECT_TRUE(refused_with(old, "after the last part"));
+  EXPECT_TRUE(refused_with(future, "this reads 1 to 5"));
+  // A part named twice, one that does not exist, a distance that decreases, a transform.
+  auto with = [&](auto change) {
+    PmFile f = v.file;
+    change(f);
+    return detail::encode_blpm(f);
+  };
+  EXPECT_TRUE(refused_with(with([](PmFile& f) { f.part_removals[1].part = f.part_removals[0].part; }), "again"));
+  EXPECT_TRUE(refused_with(with([](PmFile& f) { f.part_removals[0].part = 99; }), "of 10"));
+  EXPECT_TRUE(refused_with(with([](PmFile& f) { f.part_removals[1].distance = -1; }), "never decrease"));
+  EXPECT_TRUE(refused_with(with([](PmFile& f) { f.parts[0].transform[12] = 1; }), "not the identity"));
+  PmFile moved = v.file;
+  moved.parts[0].transform[12] = 1;
+  EXPECT_THROW(write_pm_file(test::temp_dir() / "moved.blpm", moved), UsageError);
+  // Without part removals the file is what it was (version 3 here: no component removal either).
+  PmFile none = v.file;
+  none.part_removals.clear();
+  EXPECT_EQ(detail::encode_blpm(none)[4], 3);
+}
+
+// extract with a triangle target on a file with part removals: one bound order, parts vanishing
+// where cheaper; the level is within its bound of the whole input (the referee), and without the
+// removals no part vanishes.
+TEST(Blpm, ExtractLetsPartsVanishWithinTheBound) {
+  const VanishingScene v;
+  const Mesh input = merge_parts(v.scene);
+  uint64_t n = 0;
+  for (const PmPart& p : v.file.parts) n += p.pm.triangles_after.front();
+  PmFile none = v.file;
+  none.part_removals.clear();
+  for (const uint32_t target : {static_cast<uint32_t>(n / 20), static_cast<uint32_t>(n / 50)}) {
+    const FileLevel level = extract_file_level(v.file, {.target_triangles = target});
+    const FileLevel kept = extract_file_level(none, {.target_triangles = target});
+    const double measured =
+        measure_hausdorff(merge_parts(level.scene), input, {.sampling = {.samples = 200000}}).hausdorff;
+    std::printf("target %u: %llu triangles, %zu parts vanished, bound %.5g, measured %.5g; kept: %llu, bound %.5g\n",
+                target, static_cast<unsigned long long>(level.triangles), level.parts_removed, level.bound, measured,
+                static_cast<unsigned long long>(kept.triangles), kept.bound);
+    EXPECT_EQ(kept.parts_removed, 0u);
+    EXPECT_EQ(level.scene.parts.size() + level.parts_removed, v.scene.parts.size());
+    EXPECT_LE(measured, level.bound) << "target " << target;
+    if (target == n / 50) {
+      EXPECT_GE(level.parts_removed, 1u);
+    }
+  }
+}
+
 TEST(Blpm, EveryCorruptedByteIsAnInputErrorWithAnOffset) {
   const std::string good = detail::encode_blpm(torus_file());
   const size_t stride = std::max<size_t>(1, good.size() / 400);
@@ -161,7 +248,7 @@ TEST(Blpm, HeaderProblemsNameTheirField) {
   std::string magic = good;
   magic[0] = 'X';
   std::string version = good;
-  version[4] = 5;
+  version[4] = 6;  // the first version this does not read
   auto where = [](const std::string& bytes) {
     try {
       detail::decode_blpm(bytes, "t.blpm");

@@ -143,6 +143,35 @@ TEST(LodCli, PartsVanishFromTheFarLevelsOfAScene) {
   }
 }
 
+// `pm` stores the scene's part removal order (version 5) and `extract --triangles` lets parts
+// vanish by it; with --keep-components neither.
+TEST(LodCli, PmAndExtractLetPartsVanish) {
+  const auto dir = test::temp_dir();
+  const Scene scene = make_uneven_scene(8, true);
+  write_scene(dir / "scene.obj", scene);
+  for (const bool keep : {false, true}) {
+    const std::string name = keep ? "kept" : "free";
+    const CliRun pm =
+        run_cli(dir, "pm \"" + (dir / "scene.obj").string() + "\" -o \"" + (dir / (name + ".blpm")).string() +
+                         "\" --json" + (keep ? " --keep-components" : ""));
+    ASSERT_EQ(pm.exit_code, 0) << pm.out;
+    EXPECT_EQ(nlohmann::json::parse(pm.out)["part_removals"].get<size_t>() > 0, !keep) << pm.out;
+    EXPECT_EQ(read_bytes(dir / (name + ".blpm"))[4], keep ? 3 : 5);
+    const auto out = dir / (name + ".obj");
+    const CliRun ex = run_cli(dir, "extract \"" + (dir / (name + ".blpm")).string() + "\" -o \"" + out.string() +
+                                       "\" --triangles 300 --json");
+    ASSERT_EQ(ex.exit_code, 0) << ex.out;
+    const nlohmann::json j = nlohmann::json::parse(ex.out);
+    const size_t removed = j["parts_removed"];
+    EXPECT_EQ(removed > 0, !keep) << ex.out;
+    EXPECT_EQ(read_scene(out).parts.size(), 20 - removed);
+    const CliRun m = run_cli(
+        dir, "measure \"" + out.string() + "\" \"" + (dir / "scene.obj").string() + "\" --json --samples 200000");
+    ASSERT_EQ(m.exit_code, 0) << m.out;
+    EXPECT_LE(nlohmann::json::parse(m.out)["hausdorff"].get<double>(), j["bound"].get<double>()) << ex.out;
+  }
+}
+
 TEST(LodCli, ReportHasEveryLevelWithMeasuredWithinTheBound) {
   const auto dir = test::temp_dir();
   const auto torus = write_torus(dir, 20);
