@@ -98,7 +98,7 @@ void add_pm_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--error", args.error, "Stop the continuum before the bound exceeds this (model units)")
       ->check(real_in({.lo = 0, .hi = std::numeric_limits<double>::infinity(), .infinity_ok = true}));
   cmd->add_flag("--keep-components", args.keep_components,
-                "Keep every connected component (by default one may vanish once the bound covers it)");
+                "Keep every connected component and part (by default one may vanish once the bound covers it)");
   add_order_option(cmd, args.order);
   cmd->add_flag("--json", args.json, "Print one JSON object");
   cmd->add_flag("--quiet", args.quiet, "No progress bar and no summary");
