@@ -263,7 +263,7 @@ namespace boundlod {
 // at which their triangles sum to at most the target (docs/design.md, "Removing components"); the
 // error limit applies to each part. The scene's bound is the maximum of its parts': one file
 // holding every part's LOD is within it of the input (a union of parts is within the largest of
-// their distances); with a target, a whole part may vanish onto the others (parts_removed). Bounds are in each part's
+// their distances); a whole part may vanish onto the others (parts_removed). Bounds are in each part's
 // coordinates (Part::transform is not applied; read_scene applies it by default).
 struct SceneSimplifyResult {
   std::vector<SimplifyResult> parts;  // in the scene's order
@@ -277,11 +277,13 @@ struct SceneSimplifyResult {
   StopReason stop = StopReason::TargetTriangles;  // a part's other reason when there is one
   uint64_t evaluations = 0, steps = 0;            // in all (steps: collapses and removals)
   uint64_t components_removed = 0;                // in all
-  // With a triangle target: parts that vanished whole onto the rest of the scene (issue 26), in
-  // the order removed, and D, a proven bound of the distance from their input to the other parts'
-  // input. Their `parts` entry has no triangles and, as `bound` and `mapping_bound`, the scene's:
-  // the remaining parts' largest bound plus D, rounded up (docs/design.md, "Removing components").
-  // Only with identity transforms, no error limit and keep_components false.
+  // Parts that vanished whole onto the rest of the scene (issue 26), in the order removed, and D,
+  // a proven bound of the distance from their input to the other parts' input. Their `parts`
+  // entry has no triangles and, as `bound` and `mapping_bound`, the scene's: the remaining parts'
+  // largest bound plus D, rounded up (docs/design.md, "Removing components"). With a triangle
+  // target: when cheaper than collapses to reach it; with an error limit alone: the longest
+  // prefix of the removal order whose bound is within it. Only with identity transforms and
+  // keep_components false.
   std::vector<uint32_t> parts_removed{};
   double parts_removed_distance = 0;
 };

@@ -87,8 +87,8 @@ void vanish(SimplifyResult& r) {
 
 // The scene's triangle target in one bound order (shared_target.h): every part's continuum is
 // whole, the scene takes the steps within the smallest bound that reaches the target, and whole
-// parts may vanish onto the others when that is cheaper (part_removals.h; not under an error
-// limit, whose per-part meaning a scene-wide D would change, nor with keep_components).
+// parts may vanish onto the others when that is cheaper (part_removals.h; not with
+// keep_components; with an error limit alone, vanish_within_error below).
 void take_shared_levels(const Scene& scene, const SimplifyOptions& options, SceneSimplifyResult& out) {
   std::vector<const ProgressiveMesh*> pms;
   std::vector<size_t> caps;  // the error limit, as stored
@@ -128,6 +128,34 @@ void take_shared_levels(const Scene& scene, const SimplifyOptions& options, Scen
   out.parts_removed_distance = d;
 }
 
+// Under an error limit E (no triangle target), every part at its own level within E: whole parts
+// may then vanish onto the others too — the longest prefix of the removal order whose bound b + D
+// (b the largest bound of the parts that stay, as stored) is still ≤ E. Removing more parts only
+// lowers b, so each prefix is checked with its own b.
+void vanish_within_error(const Scene& scene, const SimplifyOptions& options, SceneSimplifyResult& out) {
+  const detail::PartRemovalOrder order = detail::part_removal_order(scene, options.max_error);
+  std::vector<uint8_t> gone(out.parts.size(), 0);
+  size_t take = 0;
+  double take_bound = 0;
+  for (size_t j = 0; j < order.parts.size(); ++j) {
+    gone[order.parts[j]] = 1;
+    double b = 0;
+    bool any_left = false;
+    for (size_t k = 0; k < out.parts.size(); ++k)
+      if (!gone[k] && !scene.parts[k].mesh.triangles.empty()) b = std::max(b, out.parts[k].bound), any_left = true;
+    const double bound = geom::add_up(b, order.distance[j]);
+    if (any_left && bound <= options.max_error) take = j + 1, take_bound = bound;
+  }
+  for (size_t j = 0; j < take; ++j) {
+    SimplifyResult& r = out.parts[order.parts[j]];
+    vanish(r);
+    r.bound = r.mapping_bound = take_bound;
+    r.stop = StopReason::ErrorLimit;
+    out.parts_removed.push_back(order.parts[j]);
+  }
+  if (take > 0) out.parts_removed_distance = order.distance[take - 1];
+}
+
 }  // namespace
 
 SceneSimplifyResult simplify_scene_with(const Scene& scene, const SimplifyOptions& options,
@@ -153,6 +181,8 @@ SceneSimplifyResult simplify_scene_with(const Scene& scene, const SimplifyOption
     out.parts[order[i]] = simplify_with(scene.parts[order[i]].mesh, part_options, research);
   });
   if (shared) take_shared_levels(scene, options, out);
+  if (!shared && std::isfinite(options.max_error) && !options.keep_components && scene.parts.size() > 1)
+    vanish_within_error(scene, options, out);
   summarise(scene, out);
   return out;
 }

@@ -124,8 +124,10 @@ struct SceneLevel {
   double bound = 0, measured = 0;
 };
 
-SceneLevel scene_level(const char* name, const Scene& scene, const Mesh& input, uint32_t target, bool keep) {
-  const SceneSimplifyResult r = simplify_scene(scene, {.target_triangles = target, .keep_components = keep}, 2);
+SceneLevel scene_level(const char* name, const Scene& scene, const Mesh& input, uint32_t target, bool keep,
+                       double max_error = HUGE_VAL) {
+  const SceneSimplifyResult r =
+      simplify_scene(scene, {.target_triangles = target, .max_error = max_error, .keep_components = keep}, 2);
   SceneLevel out{.triangles = 0,
                  .removed = 0,
                  .parts_removed = static_cast<uint32_t>(r.parts_removed.size()),
@@ -148,8 +150,8 @@ SceneLevel scene_level(const char* name, const Scene& scene, const Mesh& input, 
   }
   const Mesh lod = merge_parts(lod_scene(scene, r));
   out.measured = measure_hausdorff(lod, input, {.sampling = {.samples = test::referee_samples(400000)}}).hausdorff;
-  std::printf("%-20s target %6u: %6u tris, %3u components and %3u parts removed, bound %.5g, measured %.5g\n", name,
-              target, out.triangles, out.removed, out.parts_removed, out.bound, out.measured);
+  std::printf("%-20s target %6u E %.3g: %6u tris, %3u components and %3u parts removed, bound %.5g, measured %.5g\n",
+              name, target, max_error, out.triangles, out.removed, out.parts_removed, out.bound, out.measured);
   EXPECT_LE(out.measured, out.bound) << name;
   return out;
 }
@@ -212,6 +214,23 @@ TEST(Components, SmallPartsVanishOntoOtherPartsWithinTheBound) {
     EXPECT_GE(same.parts_removed, 1u);
     EXPECT_LT(same.bound, kept.bound);
     EXPECT_LT(same.measured, kept.measured);
+  }
+}
+
+// Under an error limit alone, parts vanish too when the bound after it (the remaining parts'
+// largest plus D) is still within it: fewer triangles at the same guarantee.
+TEST(Components, PartsVanishWithinAnErrorLimit) {
+  const Scene scene = make_uneven_scene(120, true);
+  const Mesh input = merge_parts(scene);
+  const double diagonal = bbox_diagonal(input);
+  for (double f : {0.02, 0.05}) {
+    const double e = f * diagonal;
+    const SceneLevel free = scene_level("removing parts", scene, input, 0, false, e);
+    const SceneLevel kept = scene_level("keeping them", scene, input, 0, true, e);
+    EXPECT_LE(free.bound, e);
+    EXPECT_LE(kept.bound, e);
+    EXPECT_GE(free.parts_removed, 10u);
+    EXPECT_LT(free.triangles, kept.triangles);
   }
 }
 
