@@ -64,6 +64,7 @@ add_subdirectory(src/simplify)
 add_subdirectory(src/measure)
 add_subdirectory(src/certify)
 add_subdirectory(src/lod)
+add_subdirectory(src/chunk)
 
 add_executable(boundlod_cli)
 set_target_properties(boundlod_cli PROPERTIES OUTPUT_NAME boundlod)

@@ -34,3 +34,8 @@ if(CGAL_FOUND)
   target_link_libraries(boundlod_bench_certify PRIVATE CGAL::CGAL)
   target_compile_definitions(boundlod_bench_certify PRIVATE BOUNDLOD_BENCH_CGAL)
 endif()
+
+# chunk: a large generated binary PLY cut into chunks on disk (time, peak RSS); bench/chunk.sh.
+add_executable(boundlod_bench_chunk chunk_bench.cpp)
+target_include_directories(boundlod_bench_chunk PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(boundlod_bench_chunk PRIVATE boundlod boundlod_options fmt::fmt)

@@ -21,6 +21,7 @@ add_subdirectory(measure)
 add_subdirectory(certify)
 add_subdirectory(lod)
 add_subdirectory(harden)
+add_subdirectory(chunk)
 add_subdirectory(web)
 
 gtest_discover_tests(boundlod_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

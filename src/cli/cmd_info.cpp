@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +11,7 @@
 
 #include "boundlod/io.h"
 #include "boundlod/stats.h"
+#include "chunk/stream_stats.h"
 #include "cli/commands.h"
 #include "cli/json_text.h"
 
@@ -135,15 +137,60 @@ std::vector<LevelComponents> lod_levels(const std::string& file) {
   return out;
 }
 
+// Files over the in-memory reader's limit (io.cpp: 4 GiB) are streamed without being asked.
+constexpr std::uintmax_t kStreamAbove = std::uintmax_t{4} << 30;
+
+bool should_stream(const std::string& file, bool asked) {
+  if (asked) return true;
+  std::string ext = std::filesystem::path(file).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::error_code ec;
+  return (ext == ".ply" || ext == ".obj") && std::filesystem::file_size(file, ec) > kStreamAbove && !ec;
+}
+
+// `info --stream`: the figures one pass gives in O(vertices) memory (chunk/stream_stats.h).
+void print_streamed(const std::string& file, bool json) {
+  const detail::StreamStats s = detail::stream_stats(file);
+  auto vec = [](Vec3 v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); };
+  if (json) {
+    const nlohmann::ordered_json total{
+        {"vertices", s.vertices},       {"listed_vertices", s.listed_vertices},
+        {"triangles", s.triangles},     {"components", s.components},
+        {"degenerate_triangles", s.degenerate_triangles},
+        {"bbox_min", vec(s.bbox_min)},  {"bbox_max", vec(s.bbox_max)},
+        {"bbox_diagonal", s.bbox_diagonal}, {"has_uvs", s.has_uvs},
+        {"has_normals", s.has_normals}, {"has_colors", s.has_colors}};
+    fmt::print("{}\n", json_text(nlohmann::ordered_json{{"file", file}, {"streamed", true}, {"total", total}}));
+    return;
+  }
+  fmt::print("{}: streamed in one pass (edge figures, genus and duplicates need the whole mesh: drop --stream)\n", file);
+  fmt::print("vertices (used)        {}\nvertices (listed)      {}\ntriangles              {}\n", s.vertices,
+             s.listed_vertices, s.triangles);
+  fmt::print("components             {}\ndegenerate triangles   {}\n", s.components, s.degenerate_triangles);
+  fmt::print("bbox min               {:.6g} {:.6g} {:.6g}\n", s.bbox_min.x, s.bbox_min.y, s.bbox_min.z);
+  fmt::print("bbox max               {:.6g} {:.6g} {:.6g}\n", s.bbox_max.x, s.bbox_max.y, s.bbox_max.z);
+  fmt::print("bbox diagonal          {:.6g}\n", s.bbox_diagonal);
+  fmt::print("uvs / normals / colors {} / {} / {}\n", s.has_uvs ? "yes" : "no", s.has_normals ? "yes" : "no",
+             s.has_colors ? "yes" : "no");
+}
+
 }  // namespace
 
 void add_info_command(CLI::App& app, Context& ctx) {
   auto* cmd = app.add_subcommand("info", "Print topology statistics of a mesh file, per part and in total");
   static std::string file;
-  static bool json = false;
+  static bool json = false, stream = false;
   cmd->add_option("FILE", file, "Mesh file (.obj .ply .off .stl .gltf .glb)")->required();
   cmd->add_flag("--json", json, "Print one JSON object {file, parts: [...], total: {...}}");
+  cmd->add_flag("--stream", stream,
+                "PLY / OBJ: one streaming pass in O(vertices) memory: counts, components, degenerate triangles, "
+                "bbox (automatic above 4 GiB)");
   cmd->callback([&ctx] {
+    if (should_stream(file, stream)) {
+      print_streamed(file, json);
+      ctx.exit_code = 0;
+      return;
+    }
     // Describe the file as it is: no welding, unreferenced vertices kept (listed_vertices).
     Scene scene = read_scene(file, {.apply_transforms = true, .weld = false});
     SceneStats stats = compute_stats(scene);

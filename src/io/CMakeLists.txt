@@ -12,4 +12,6 @@ target_sources(boundlod PRIVATE
   blpm.cpp
   pm_level.cpp
   temp_output.cpp
+  mapped_file.cpp
+  stream_mesh.cpp
 )

@@ -22,6 +22,7 @@
 #include <sstream>
 
 #include "boundlod/error.h"
+#include "io/obj_scan.h"
 #include "io/readers.h"
 #include "io/text_cursor.h"
 
@@ -29,14 +30,6 @@ namespace boundlod::detail {
 namespace {
 
 constexpr const char* kPlaceholderMtl = "boundlod-placeholder.mtl";
-
-struct ObjScan {
-  std::vector<Vec3> positions;
-  std::vector<Vec2> uvs;
-  std::vector<Vec3> normals;
-  std::set<std::string> usemtl_names;
-  bool has_mtllib = false;
-};
 
 // Highest positive index of one kind (v, vt, vn) and where it was, checked once the counts are known.
 struct IndexCheck {
@@ -118,26 +111,29 @@ void check_separators(const std::string& file, std::string_view text) {
   }
 }
 
-ObjScan prescan(const SourceFile& file) {
+}  // namespace
+
+ObjScan scan_obj(const std::string& name, std::string_view text, bool keep_attributes) {
   ObjScan scan;
   IndexCheck checks[3];  // v, vt, vn
-  const std::string_view text = obj_text(file);
-  check_separators(file.name, text);
+  check_separators(name, text);
   TextCursor in(text.data(), text.data() + text.size());
   in.set_comment_char('#');
   while (!in.at_end()) {
     const std::string_view key = in.token();
     if (key == "v") {
       Vec3& p = scan.positions.emplace_back();
-      read_values(file.name, in, "vertex", static_cast<size_t>(checks[0].count++), 3, 3, &p.x);
+      read_values(name, in, "vertex", static_cast<size_t>(checks[0].count++), 3, 3, &p.x);
     } else if (key == "vt") {
-      Vec2& t = scan.uvs.emplace_back();
-      read_values(file.name, in, "texture coordinate", static_cast<size_t>(checks[1].count++), 2, 1, &t.x);
+      Vec2 t;
+      read_values(name, in, "texture coordinate", static_cast<size_t>(checks[1].count++), 2, 1, &t.x);
+      if (keep_attributes) scan.uvs.push_back(t);
     } else if (key == "vn") {
-      Vec3& n = scan.normals.emplace_back();
-      read_values(file.name, in, "normal", static_cast<size_t>(checks[2].count++), 3, 3, &n.x);
+      Vec3 n;
+      read_values(name, in, "normal", static_cast<size_t>(checks[2].count++), 3, 3, &n.x);
+      if (keep_attributes) scan.normals.push_back(n);
     } else if (key == "f")
-      check_face_line(file.name, in, checks);
+      check_face_line(name, in, checks);
     else if (key == "usemtl")
       scan.usemtl_names.insert(std::string(in.token_on_line()));
     else if (key == "mtllib")
@@ -147,11 +143,13 @@ ObjScan prescan(const SourceFile& file) {
   static constexpr const char* kKinds[3] = {"vertex", "texture coordinate", "normal"};
   for (int k = 0; k < 3; ++k)
     if (checks[k].max_index > checks[k].count)
-      throw InputError(file.name, line_at(checks[k].max_line),
+      throw InputError(name, line_at(checks[k].max_line),
                        std::string(kKinds[k]) + " index " + std::to_string(checks[k].max_index) + " out of range (" +
                            std::to_string(checks[k].count) + " in the file)");
   return scan;
 }
+
+namespace {
 
 // One corner as the f line writes it, resolved as OBJ does (1-based, negative counting back from
 // the values so far; -1 when absent), in tinyobjloader's terms for comparison.
@@ -406,7 +404,7 @@ Mesh build_mesh(const ObjScan& a, const std::vector<tinyobj::index_t>& corners) 
 }  // namespace
 
 Scene read_obj(const SourceFile& file, std::vector<std::string>& warnings) {
-  const ObjScan scan = prescan(file);
+  const ObjScan scan = scan_obj(file.name, obj_text(file));
   // Without any mtllib line the loader is never asked for materials; a placeholder library makes
   // it register the usemtl names (prepending a line is harmless: the pre-scan reported the lines).
   const std::string_view body = obj_text(file);

@@ -12,8 +12,10 @@
 #include <string>
 
 #include "boundlod/error.h"
+#include "io/mapped_file.h"
 #include "io/ply_header.h"
 #include "io/readers.h"
+#include "io/stream_mesh.h"
 #include "io/text_cursor.h"
 
 namespace boundlod::detail {
@@ -82,6 +84,7 @@ class BinarySource {
     return true;
   }
 
+  const char* position() const { return p_; }
   std::string where() const {
     return "byte " + std::to_string(start_ - begin_) + " (" + element_->name + " " + std::to_string(index_) + ")";
   }
@@ -129,6 +132,7 @@ class AsciiSource {
     for (uint64_t i = 0; i < n; ++i) read(t);
   }
   bool skip_fixed(const PlyElement&) { return false; }
+  const char* position() const { return cursor_.position(); }
 
   std::string where() const {
     return "line " + std::to_string(line_) + " (" + element_->name + " " + std::to_string(index_) + ")";
@@ -178,6 +182,8 @@ double color_scale(PlyScalar t) {
 struct VertexData {
   Mesh& mesh;
   bool normals = false, uvs = false, colors = false;
+  // Streaming: attributes are validated, not kept, and the triangles are not reserved up front.
+  bool streaming = false;
 };
 
 // A value read as a double, for a message: converting an out-of-range double to an integer type
@@ -233,9 +239,11 @@ void read_vertices(Src& src, const std::string& file, const PlyElement& e, Verte
   out.colors = seen[kRed] && seen[kGreen] && seen[kBlue];
   Mesh& m = out.mesh;
   m.positions.reserve(e.count);
-  if (out.normals) m.normals.reserve(e.count);
-  if (out.uvs) m.uvs.reserve(e.count);
-  if (out.colors) m.colors.reserve(e.count);
+  const bool normals = out.normals && !out.streaming, uvs = out.uvs && !out.streaming,
+             colors = out.colors && !out.streaming;
+  if (normals) m.normals.reserve(e.count);
+  if (uvs) m.uvs.reserve(e.count);
+  if (colors) m.colors.reserve(e.count);
 
   double v[kRoleCount];
   for (uint64_t i = 0; i < e.count; ++i) {
@@ -252,9 +260,9 @@ void read_vertices(Src& src, const std::string& file, const PlyElement& e, Verte
       if (roles[k] != kIgnored && !std::isfinite(v[roles[k]]))
         src.fail("vertex " + std::to_string(i) + ": non-finite " + e.properties[k].name);
     m.positions.push_back({v[kX], v[kY], v[kZ]});
-    if (out.normals) m.normals.push_back({v[kNX], v[kNY], v[kNZ]});
-    if (out.uvs) m.uvs.push_back({v[kU], v[kV]});
-    if (out.colors) m.colors.push_back({v[kRed], v[kGreen], v[kBlue], v[kAlpha]});
+    if (normals) m.normals.push_back({v[kNX], v[kNY], v[kNZ]});
+    if (uvs) m.uvs.push_back({v[kU], v[kV]});
+    if (colors) m.colors.push_back({v[kRed], v[kGreen], v[kBlue], v[kAlpha]});
   }
 }
 
@@ -298,14 +306,14 @@ void read_index_list(Src& src, const PlyProperty& p, uint64_t vertex_count, bool
   }
 }
 
-template <class Src>
+// `after_instance(src)` runs after each instance: the streaming reader hands on the triangles so far.
+template <class Src, class AfterInstance>
 void read_polygons(Src& src, const std::string& file, const PlyElement& e, uint64_t vertex_count, bool strips,
-                   Mesh& mesh) {
+                   std::vector<Tri>& triangles, AfterInstance after_instance) {
   int list = e.find("vertex_indices");
   if (list < 0) list = e.find("vertex_index");
   if (list < 0 || !e.properties[static_cast<size_t>(list)].is_list)
     throw InputError(file, "line " + std::to_string(e.header_line), e.name + " element has no vertex_indices list");
-  mesh.triangles.reserve(mesh.triangles.size() + e.count);
   std::vector<int64_t> corners;
   for (uint64_t i = 0; i < e.count; ++i) {
     src.start(e, i);
@@ -317,10 +325,11 @@ void read_polygons(Src& src, const std::string& file, const PlyElement& e, uint6
       }
       read_index_list(src, p, vertex_count, strips, corners);
       if (strips)
-        add_strip(corners, mesh.triangles);
+        add_strip(corners, triangles);
       else
-        add_fan(corners, mesh.triangles);
+        add_fan(corners, triangles);
     }
+    after_instance(src);
   }
 }
 
@@ -338,25 +347,36 @@ void check_counts(const std::string& file, const PlyHeader& h, size_t data_size)
   }
 }
 
+const PlyElement& vertex_element(const std::string& file, const PlyHeader& h) {
+  for (const PlyElement& e : h.elements)
+    if (e.name == "vertex") return e;
+  throw InputError(file, "header", "no vertex element");
+}
+
+// The one walk over the elements, for both readers. `vertices_done()` runs after the vertex
+// element, `after_instance(src)` after each face or strip instance.
+template <class Src, class VerticesDone, class AfterInstance>
+void walk_elements(Src& src, const std::string& file, const PlyHeader& h, VertexData& vd, VerticesDone vertices_done,
+                   AfterInstance after_instance) {
+  const PlyElement& vertex = vertex_element(file, h);
+  for (const PlyElement& e : h.elements) {
+    if (&e == &vertex) {
+      read_vertices(src, file, e, vd);
+      vertices_done();
+    } else if (e.name == "face" || e.name == "tristrips") {
+      if (!vd.streaming) vd.mesh.triangles.reserve(vd.mesh.triangles.size() + e.count);
+      read_polygons(src, file, e, vertex.count, e.name == "tristrips", vd.mesh.triangles, after_instance);
+    } else {
+      skip_element(src, e);
+    }
+  }
+}
+
 template <class Src>
 Mesh read_body(Src& src, const std::string& file, const PlyHeader& h) {
-  const PlyElement* vertex = nullptr;
-  for (const PlyElement& e : h.elements)
-    if (e.name == "vertex" && !vertex) vertex = &e;
-  if (!vertex) throw InputError(file, "header", "no vertex element");
-
   Mesh mesh;
   VertexData vd{mesh};
-  for (const PlyElement& e : h.elements) {
-    if (&e == vertex)
-      read_vertices(src, file, e, vd);
-    else if (e.name == "face")
-      read_polygons(src, file, e, vertex->count, false, mesh);
-    else if (e.name == "tristrips")
-      read_polygons(src, file, e, vertex->count, true, mesh);
-    else
-      skip_element(src, e);
-  }
+  walk_elements(src, file, h, vd, [] {}, [](const Src&) {});
   // Per-vertex attributes become per-corner ones indexed like the positions.
   if (vd.normals) mesh.normal_triangles = mesh.triangles;
   if (vd.uvs) mesh.uv_triangles = mesh.triangles;
@@ -364,7 +384,54 @@ Mesh read_body(Src& src, const std::string& file, const PlyHeader& h) {
   return mesh;
 }
 
+// Hands the triangles on in blocks once the positions are known (a face element before the vertex
+// element, which the format allows, keeps its triangles until then).
+template <class Src>
+StreamSummary stream_body(Src& src, MappedFile& map, const PlyHeader& h, TriangleSink& sink) {
+  constexpr size_t kBlock = 4096;
+  Mesh mesh;
+  VertexData vd{.mesh = mesh, .streaming = true};
+  bool positions_known = false;
+  uint64_t triangles = 0, listed = 0;
+  auto flush = [&] {
+    triangles += mesh.triangles.size();
+    sink.triangles(mesh.triangles);
+    mesh.triangles.clear();
+  };
+  walk_elements(
+      src, map.name(), h, vd,
+      [&] {
+        listed = mesh.positions.size();
+        sink.vertices(std::move(mesh.positions));
+        positions_known = true;
+        if (!mesh.triangles.empty()) flush();
+      },
+      [&](const Src& s) {
+        if (!positions_known || mesh.triangles.size() < kBlock) return;
+        flush();
+        map.release_before(s.position());
+      });
+  if (!mesh.triangles.empty()) flush();
+  return {.listed_vertices = listed,
+          .triangles = triangles,
+          .has_uvs = vd.uvs && triangles > 0,
+          .has_normals = vd.normals && triangles > 0,
+          .has_colors = vd.colors && triangles > 0};
+}
+
 }  // namespace
+
+StreamSummary stream_ply(MappedFile& map, TriangleSink& sink) {
+  const std::string_view bytes = map.bytes();
+  const PlyHeader h = parse_ply_header(map.name(), bytes);
+  check_counts(map.name(), h, bytes.size() - h.data_offset);
+  if (h.encoding == PlyEncoding::Ascii) {
+    AsciiSource src(map.name(), bytes, h.data_offset, h.data_line);
+    return stream_body(src, map, h, sink);
+  }
+  BinarySource src(map.name(), bytes, h.data_offset, h.encoding == PlyEncoding::BinaryLittleEndian);
+  return stream_body(src, map, h, sink);
+}
 
 Scene read_ply(const SourceFile& file) {
   const std::string_view bytes = file.bytes;

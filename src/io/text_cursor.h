@@ -14,6 +14,7 @@ class TextCursor {
   TextCursor(const char* begin, const char* end, size_t first_line = 1) : p_(begin), end_(end), line_(first_line) {}
 
   size_t line() const { return line_; }
+  const char* position() const { return p_; }
   std::string where() const { return "line " + std::to_string(line_); }
   bool at_end() {
     skip_blank(true);

@@ -1,0 +1,5 @@
+target_sources(boundlod_tests PRIVATE
+  stream_test.cpp
+  chunk_test.cpp
+  stream_info_test.cpp
+)
