@@ -68,10 +68,11 @@ int main(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  fmt::print("chunk triangles {} vertices {} grid {}x{}x{} chunks {} largest {} border {} passes {} time {:.2f} s "
-             "peak_rss {:.1f} MiB ({:.1f} bytes/triangle)\n",
-             r.triangles, r.listed_vertices, r.grid[0], r.grid[1], r.grid[2], r.chunks, r.largest_chunk,
-             r.border_vertices, r.passes, seconds, usage.ru_maxrss / 1024.0,
-             usage.ru_maxrss * 1024.0 / static_cast<double>(std::max<uint64_t>(r.triangles, 1)));
+  fmt::print(
+      "chunk triangles {} vertices {} grid {}x{}x{} chunks {} largest {} border {} passes {} time {:.2f} s "
+      "peak_rss {:.1f} MiB ({:.1f} bytes/triangle)\n",
+      r.triangles, r.listed_vertices, r.grid[0], r.grid[1], r.grid[2], r.chunks, r.largest_chunk, r.border_vertices,
+      r.passes, seconds, usage.ru_maxrss / 1024.0,
+      usage.ru_maxrss * 1024.0 / static_cast<double>(std::max<uint64_t>(r.triangles, 1)));
   return 0;
 }

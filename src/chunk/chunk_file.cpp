@@ -14,7 +14,8 @@ constexpr std::string_view kMagic = "blchunk1";
 template <class T>
 void put(std::string& out, T value) {
   auto u = std::bit_cast<std::conditional_t<sizeof(T) == 8, uint64_t, uint32_t>>(value);
-  if constexpr (std::endian::native == std::endian::big) u = sizeof(T) == 8 ? __builtin_bswap64(u) : __builtin_bswap32(u);
+  if constexpr (std::endian::native == std::endian::big)
+    u = sizeof(T) == 8 ? __builtin_bswap64(u) : __builtin_bswap32(u);
   char b[sizeof(T)];
   std::memcpy(b, &u, sizeof(T));
   out.append(b, sizeof(T));

@@ -6,7 +6,7 @@
 //      spill counts the triangles per cell, and while a cell holds more than the cap the grid is
 //      refined (a surface fills few cells of a volume grid, so one guess is rarely enough).
 //   3. The non-empty cells, in cell order, are the chunks; consecutive chunks are gathered in
-//      batches of at most the cap, one pass over the spill per batch, so memory stays O(cap).
+//      batches that fit the budget (kBatchBytesPerTriangle), one pass over the spill per batch.
 //   4. The manifest, last.
 #include "chunk/chunker.h"
 
@@ -136,14 +136,17 @@ struct Layout {
   Grid grid;
   std::vector<uint32_t> chunk_of_cell;  // kNone for empty cells
   std::vector<uint32_t> cell_of_chunk;
-  std::vector<uint64_t> triangles;      // per chunk
+  std::vector<uint64_t> triangles;  // per chunk
   uint64_t passes = 0;
 };
 
 Layout plan_chunks(const std::filesystem::path& spill, const std::vector<Vec3>& p, Vec3 lo, Vec3 hi, uint64_t total,
                    uint64_t cap) {
-  Layout l{.grid = initial_grid(lo, hi, (total + cap - 1) / cap), .chunk_of_cell = {}, .cell_of_chunk = {},
-           .triangles = {}, .passes = 0};
+  Layout l{.grid = initial_grid(lo, hi, (total + cap - 1) / cap),
+           .chunk_of_cell = {},
+           .cell_of_chunk = {},
+           .triangles = {},
+           .passes = 0};
   std::vector<uint64_t> count;
   for (int round = 0;; ++round) {
     count.assign(l.grid.cells(), 0);
@@ -197,7 +200,7 @@ nlohmann::ordered_json write_chunk(const std::filesystem::path& dir, uint64_t id
   char hash[17];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(bytes)));
   const uint32_t i = cell % g.n[0], j = cell / g.n[0] % g.n[1], k = cell / g.n[0] / g.n[1];
-  return {{"file", chunk_name(id)}, {"cell", {i, j, k}},           {"triangles", c.triangles.size()},
+  return {{"file", chunk_name(id)},         {"cell", {i, j, k}},        {"triangles", c.triangles.size()},
           {"vertices", c.positions.size()}, {"bbox_min", vec_json(lo)}, {"bbox_max", vec_json(hi)},
           {"bytes", bytes.size()},          {"fnv1a64", hash}};
 }
@@ -225,17 +228,22 @@ ChunkReport chunk_mesh_file(const std::filesystem::path& input, const std::files
 
   // Steps 2 and 3.
   Layout layout = plan_chunks(spill.path(), positions, lo, hi, summary.triangles, cap);
-  ChunkReport report{.listed_vertices = summary.listed_vertices, .triangles = summary.triangles,
+  ChunkReport report{.listed_vertices = summary.listed_vertices,
+                     .triangles = summary.triangles,
                      .grid = {layout.grid.n[0], layout.grid.n[1], layout.grid.n[2]},
-                     .chunks = layout.cell_of_chunk.size(), .largest_chunk = 0, .border_vertices = 0,
+                     .chunks = layout.cell_of_chunk.size(),
+                     .largest_chunk = 0,
+                     .border_vertices = 0,
                      .passes = 0};
   nlohmann::ordered_json chunks = nlohmann::ordered_json::array();
   BorderTable border(positions.size());
   std::vector<uint32_t> local_of(positions.size());
+  // A batch holds as many chunks as the budget allows the chunker itself, at least one.
+  const uint64_t batch_cap = std::max(cap, options.memory_budget / kBatchBytesPerTriangle);
   for (size_t first = 0; first < layout.triangles.size();) {
     size_t last = first;
     uint64_t batch = 0;
-    while (last < layout.triangles.size() && (last == first || batch + layout.triangles[last] <= cap))
+    while (last < layout.triangles.size() && (last == first || batch + layout.triangles[last] <= batch_cap))
       batch += layout.triangles[last++];
     std::vector<std::vector<Tri>> members(last - first);
     for (size_t c = first; c < last; ++c) members[c - first].reserve(layout.triangles[c]);

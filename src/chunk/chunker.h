@@ -18,6 +18,10 @@ namespace boundlod::detail {
 // The peak memory growth of one in-core simplification per input triangle, measured on 2 M
 // triangles (docs/design.md, "Morton renumbering": 284 bytes per triangle).
 constexpr uint64_t kSimplifyBytesPerTriangle = 284;
+// The chunker's own memory per triangle of the batch it gathers: 12 bytes (the triangles in global
+// ids) plus about 45 for the one chunk being encoded (its local triangles, vertex list and bytes),
+// measured at 10 M triangles (bench/chunk.sh, docs/chunks.md); 64 bounds the two together.
+constexpr uint64_t kBatchBytesPerTriangle = 64;
 
 struct ChunkOptions {
   uint64_t memory_budget = uint64_t{1} << 30;  // bytes one chunk's simplification may use

@@ -153,17 +153,22 @@ void print_streamed(const std::string& file, bool json) {
   const detail::StreamStats s = detail::stream_stats(file);
   auto vec = [](Vec3 v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); };
   if (json) {
-    const nlohmann::ordered_json total{
-        {"vertices", s.vertices},       {"listed_vertices", s.listed_vertices},
-        {"triangles", s.triangles},     {"components", s.components},
-        {"degenerate_triangles", s.degenerate_triangles},
-        {"bbox_min", vec(s.bbox_min)},  {"bbox_max", vec(s.bbox_max)},
-        {"bbox_diagonal", s.bbox_diagonal}, {"has_uvs", s.has_uvs},
-        {"has_normals", s.has_normals}, {"has_colors", s.has_colors}};
+    const nlohmann::ordered_json total{{"vertices", s.vertices},
+                                       {"listed_vertices", s.listed_vertices},
+                                       {"triangles", s.triangles},
+                                       {"components", s.components},
+                                       {"degenerate_triangles", s.degenerate_triangles},
+                                       {"bbox_min", vec(s.bbox_min)},
+                                       {"bbox_max", vec(s.bbox_max)},
+                                       {"bbox_diagonal", s.bbox_diagonal},
+                                       {"has_uvs", s.has_uvs},
+                                       {"has_normals", s.has_normals},
+                                       {"has_colors", s.has_colors}};
     fmt::print("{}\n", json_text(nlohmann::ordered_json{{"file", file}, {"streamed", true}, {"total", total}}));
     return;
   }
-  fmt::print("{}: streamed in one pass (edge figures, genus and duplicates need the whole mesh: drop --stream)\n", file);
+  fmt::print("{}: streamed in one pass (edge figures, genus and duplicates need the whole mesh: drop --stream)\n",
+             file);
   fmt::print("vertices (used)        {}\nvertices (listed)      {}\ntriangles              {}\n", s.vertices,
              s.listed_vertices, s.triangles);
   fmt::print("components             {}\ndegenerate triangles   {}\n", s.components, s.degenerate_triangles);

@@ -376,7 +376,8 @@ template <class Src>
 Mesh read_body(Src& src, const std::string& file, const PlyHeader& h) {
   Mesh mesh;
   VertexData vd{mesh};
-  walk_elements(src, file, h, vd, [] {}, [](const Src&) {});
+  walk_elements(
+      src, file, h, vd, [] {}, [](const Src&) {});
   // Per-vertex attributes become per-corner ones indexed like the positions.
   if (vd.normals) mesh.normal_triangles = mesh.triangles;
   if (vd.uvs) mesh.uv_triangles = mesh.triangles;

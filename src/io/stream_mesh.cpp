@@ -3,8 +3,8 @@
 #include "io/stream_mesh.h"
 
 #include <algorithm>
-#include <optional>
 #include <cctype>
+#include <optional>
 #include <string>
 
 #include "boundlod/error.h"
@@ -27,8 +27,7 @@ uint32_t corner_vertex(const MappedFile& map, const TextCursor& in, std::string_
                        bool& has_uv, bool& has_normal) {
   const size_t slash = corner.find('/');
   const std::optional<long long> index = parse_integer(corner.substr(0, slash));
-  if (!index)
-    throw InputError(map.name(), in.where(), "face corner '" + std::string(corner) + "' has no vertex index");
+  if (!index) throw InputError(map.name(), in.where(), "face corner '" + std::string(corner) + "' has no vertex index");
   const long long i = *index;
   if (slash != std::string_view::npos) {
     const std::string_view rest = corner.substr(slash + 1);

@@ -22,7 +22,9 @@ std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-nlohmann::json manifest_of(const std::filesystem::path& dir) { return nlohmann::json::parse(slurp(dir / "manifest.json")); }
+nlohmann::json manifest_of(const std::filesystem::path& dir) {
+  return nlohmann::json::parse(slurp(dir / "manifest.json"));
+}
 
 // Two components far apart (a torus and a sphere) so the grid has empty cells as well.
 Mesh two_components() {
@@ -92,7 +94,8 @@ TEST(Chunks, BorderIsExactlyTheVerticesOfMoreThanOneChunk) {
   for (const auto& [v, ids] : users)
     if (ids.size() > 1) expected[v] = {ids.begin(), ids.end()};
   std::map<uint32_t, std::vector<uint32_t>> listed;
-  for (const auto& b : manifest["border"]) listed[b["vertex"].get<uint32_t>()] = b["chunks"].get<std::vector<uint32_t>>();
+  for (const auto& b : manifest["border"])
+    listed[b["vertex"].get<uint32_t>()] = b["chunks"].get<std::vector<uint32_t>>();
   EXPECT_GT(expected.size(), 100u);
   EXPECT_TRUE(listed == expected);
 }
@@ -122,7 +125,8 @@ TEST(Chunks, BudgetSizesTheChunks) {
   const Mesh m = make_wrinkled_torus(40);
   const auto input = write_variant(dir, "torus", m.positions, faces_of(m), Variant::PlyLittle);
   const uint64_t budget = 500 * detail::kSimplifyBytesPerTriangle;
-  const detail::ChunkReport r = detail::chunk_mesh_file(input, dir / "c", {.memory_budget = budget, .max_chunk_triangles = 0});
+  const detail::ChunkReport r =
+      detail::chunk_mesh_file(input, dir / "c", {.memory_budget = budget, .max_chunk_triangles = 0});
   EXPECT_LE(r.largest_chunk, 500u);
   EXPECT_GE(r.chunks, m.triangles.size() / 500);
   const detail::ChunkReport whole =

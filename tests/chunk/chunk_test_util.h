@@ -8,15 +8,18 @@
 #include <vector>
 
 #include "boundlod/generate.h"
-#include "io/stream_mesh.h"
 #include "io/io_test_util.h"
+#include "io/stream_mesh.h"
 
 namespace boundlod::test {
 
 enum class Variant { PlyAscii, PlyLittle, PlyBig, Obj };
 inline const Variant kVariants[] = {Variant::PlyAscii, Variant::PlyLittle, Variant::PlyBig, Variant::Obj};
 inline const char* variant_name(Variant v) {
-  return v == Variant::PlyAscii ? "ply-ascii" : v == Variant::PlyLittle ? "ply-le" : v == Variant::PlyBig ? "ply-be" : "obj";
+  return v == Variant::PlyAscii    ? "ply-ascii"
+         : v == Variant::PlyLittle ? "ply-le"
+         : v == Variant::PlyBig    ? "ply-be"
+                                   : "obj";
 }
 
 // Faces as written: triangles or polygons (fan-triangulated by the readers).
@@ -33,10 +36,13 @@ inline std::string g17(double d) {
 inline std::string ply_bytes(const std::vector<Vec3>& p, const Faces& faces, Variant v) {
   const bool big = v == Variant::PlyBig;
   std::string s = std::string("ply\nformat ") +
-                  (v == Variant::PlyAscii ? "ascii" : big ? "binary_big_endian" : "binary_little_endian") +
+                  (v == Variant::PlyAscii ? "ascii"
+                   : big                  ? "binary_big_endian"
+                                          : "binary_little_endian") +
                   " 1.0\ncomment written by the chunk tests\nelement vertex " + std::to_string(p.size()) +
                   "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar flags\n"
-                  "element face " + std::to_string(faces.size()) +
+                  "element face " +
+                  std::to_string(faces.size()) +
                   "\nproperty list uchar int vertex_indices\nelement extra 1\nproperty float w\nend_header\n";
   for (const Vec3& q : p) {
     if (v == Variant::PlyAscii) {
@@ -65,7 +71,8 @@ inline std::string ply_bytes(const std::vector<Vec3>& p, const Faces& faces, Var
 // Every third face written with negative (relative) indices, the rest 1-based.
 inline std::string obj_bytes(const std::vector<Vec3>& p, const Faces& faces) {
   std::string s = "# written by the chunk tests\n";
-  for (const Vec3& q : p) s.append("v ").append(g17(q.x)).append(" ").append(g17(q.y)).append(" ").append(g17(q.z)).append("\n");
+  for (const Vec3& q : p)
+    s.append("v ").append(g17(q.x)).append(" ").append(g17(q.y)).append(" ").append(g17(q.z)).append("\n");
   for (size_t k = 0; k < faces.size(); ++k) {
     s += "f";
     for (uint32_t i : faces[k])

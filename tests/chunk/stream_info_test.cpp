@@ -31,9 +31,8 @@ std::filesystem::path awkward_file(const std::filesystem::path& dir, Variant v) 
 
 TEST(StreamInfo, AgreesWithInMemoryInfoOnEveryFigureBothReport) {
   const std::filesystem::path dir = temp_dir();
-  const char* figures[] = {"vertices",      "listed_vertices", "triangles", "degenerate_triangles",
-                           "components",    "bbox_min",        "bbox_max",  "bbox_diagonal",
-                           "has_uvs",       "has_normals",     "has_colors"};
+  const char* figures[] = {"vertices", "listed_vertices", "triangles", "degenerate_triangles", "components", "bbox_min",
+                           "bbox_max", "bbox_diagonal",   "has_uvs",   "has_normals",          "has_colors"};
   for (Variant v : {Variant::PlyLittle, Variant::PlyAscii}) {
     SCOPED_TRACE(variant_name(v));
     const auto file = awkward_file(dir, v);

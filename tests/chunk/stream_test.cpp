@@ -53,7 +53,8 @@ TEST(StreamRead, SameTrianglesInTheSameOrderAsReadSceneInEveryVariant) {
     EXPECT_TRUE(sink.positions == in.positions);  // float64 in every variant: bit for bit
     EXPECT_TRUE(corner_list(sink.positions, sink.received) == expected);
     if (v != Variant::Obj) {  // PLY: the file's own indices, as read_scene gives without welding
-      const Scene scene = read_scene(path, {.apply_transforms = true, .weld = false, .warnings = nullptr, .lod_level = 0});
+      const Scene scene =
+          read_scene(path, {.apply_transforms = true, .weld = false, .warnings = nullptr, .lod_level = 0});
       EXPECT_TRUE(sink.received == scene.parts[0].mesh.triangles);
     }
   }
@@ -81,8 +82,7 @@ TEST(StreamRead, TristripsAndFacesBeforeVerticesMatchReadScene) {
 // OBJ faces may name vertices defined after them; both readers resolve them the same way.
 TEST(StreamRead, ObjForwardReferencesAndNegativeIndicesMatchReadScene) {
   const std::filesystem::path dir = temp_dir();
-  const std::string obj =
-      "v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\nf -3 -2 -1 4\nv 1 1 0.5\nvt 0 0\nf 2/1 4/1 3/1\nf 1 2\n";
+  const std::string obj = "v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\nf -3 -2 -1 4\nv 1 1 0.5\nvt 0 0\nf 2/1 4/1 3/1\nf 1 2\n";
   const auto path = write_file(dir, "forward.obj", obj);
   CollectSink sink;
   const detail::StreamSummary s = detail::stream_mesh(path, sink);
@@ -118,10 +118,10 @@ TEST(StreamErrors, TruncatedAndCorruptFilesGiveReadScenesErrors) {
   expect_same_error(dir, "cut-in-faces.ply", binary.substr(0, binary.size() - 100));
   expect_same_error(dir, "cut-in-header.ply", binary.substr(0, 60));
   std::string bad_index = big;
-  bad_index[bad_index.size() - 4 - 5] = 0x7f;  // the last face's last index: out of range
+  bad_index[bad_index.size() - 4 - 5] = 0x7f;  // the last face's second index: 127 of 36 vertices
   expect_same_error(dir, "bad-index.ply", bad_index);
   std::string bad_number = ascii;
-  bad_number.replace(bad_number.find("end_header\n") + 11, 1, "x");
+  bad_number[bad_number.find("end_header\n") + 11] = 'x';  // the first vertex's x
   expect_same_error(dir, "bad-number.ply", bad_number);
   expect_same_error(dir, "cut-ascii.ply", ascii.substr(0, ascii.size() / 2));
   expect_same_error(dir, "bad-index.obj", obj + "f 1 2 100000\n");
