@@ -86,7 +86,7 @@ struct Grid {
 
 // About `wanted` cells of equal sides over the bbox; flat axes get one cell.
 Grid initial_grid(Vec3 lo, Vec3 hi, uint64_t wanted) {
-  Grid g{.lo = lo, .hi = hi};
+  Grid g{.lo = lo, .hi = hi, .n = {1, 1, 1}};
   double volume = 1;
   int axes = 0;
   for (int k = 0; k < 3; ++k)
@@ -205,6 +205,55 @@ nlohmann::ordered_json write_chunk(const std::filesystem::path& dir, uint64_t id
           {"bytes", bytes.size()},          {"fnv1a64", hash}};
 }
 
+// What the chunks written so far add up to.
+struct Written {
+  nlohmann::ordered_json chunks = nlohmann::ordered_json::array();  // the manifest's entries
+  BorderTable border;
+  std::vector<uint32_t> local_of;  // scratch: global id -> local index of the chunk being made
+  uint64_t largest = 0;
+};
+
+// Step 3 for chunks [first, last): one pass over the spill gathers their triangles, then each is
+// made, written and forgotten in turn.
+void write_batch(const std::filesystem::path& spill, const std::vector<Vec3>& positions, const Layout& layout,
+                 size_t first, size_t last, const std::filesystem::path& dir, Written& out) {
+  std::vector<std::vector<Tri>> members(last - first);
+  for (size_t c = first; c < last; ++c) members[c - first].reserve(layout.triangles[c]);
+  for_each_spilled(spill, [&](const Tri& t) {
+    const uint32_t c = layout.chunk_of_cell[layout.grid.cell_of(positions, t)];
+    if (c >= first && c < last) members[c - first].push_back(t);
+  });
+  for (size_t c = first; c < last; ++c) {
+    const Chunk chunk = make_chunk(positions, members[c - first], out.local_of);
+    std::vector<Tri>().swap(members[c - first]);
+    out.border.add(chunk, static_cast<uint32_t>(c));
+    out.chunks.push_back(write_chunk(dir, c, layout.cell_of_chunk[c], layout.grid, chunk));
+    out.largest = std::max<uint64_t>(out.largest, chunk.triangles.size());
+  }
+}
+
+std::string manifest_text(const std::filesystem::path& input, const StreamSummary& summary, const ChunkOptions& options,
+                          uint64_t cap, const Grid& grid, Written& written) {
+  nlohmann::ordered_json border = nlohmann::ordered_json::array();
+  for (const auto& [v, ids] : written.border.shared()) border.push_back({{"vertex", v}, {"chunks", ids}});
+  const nlohmann::ordered_json manifest{
+      {"format", "boundlod-chunks"},
+      {"version", 1},
+      {"input", input.string()},
+      {"listed_vertices", summary.listed_vertices},
+      {"triangles", summary.triangles},
+      {"memory_budget", options.memory_budget},
+      {"bytes_per_triangle", kSimplifyBytesPerTriangle},
+      {"max_chunk_triangles", cap},
+      {"bbox_min", vec_json(grid.lo)},
+      {"bbox_max", vec_json(grid.hi)},
+      {"grid", {grid.n[0], grid.n[1], grid.n[2]}},
+      {"chunks", std::move(written.chunks)},
+      {"border", std::move(border)},
+  };
+  return manifest.dump(1) + "\n";
+}
+
 }  // namespace
 
 ChunkReport chunk_mesh_file(const std::filesystem::path& input, const std::filesystem::path& output_dir,
@@ -235,9 +284,10 @@ ChunkReport chunk_mesh_file(const std::filesystem::path& input, const std::files
                      .largest_chunk = 0,
                      .border_vertices = 0,
                      .passes = 0};
-  nlohmann::ordered_json chunks = nlohmann::ordered_json::array();
-  BorderTable border(positions.size());
-  std::vector<uint32_t> local_of(positions.size());
+  Written written{.chunks = nlohmann::ordered_json::array(),
+                  .border = BorderTable(positions.size()),
+                  .local_of = std::vector<uint32_t>(positions.size()),
+                  .largest = 0};
   // A batch holds as many chunks as the budget allows the chunker itself, at least one.
   const uint64_t batch_cap = std::max(cap, options.memory_budget / kBatchBytesPerTriangle);
   for (size_t first = 0; first < layout.triangles.size();) {
@@ -245,44 +295,17 @@ ChunkReport chunk_mesh_file(const std::filesystem::path& input, const std::files
     uint64_t batch = 0;
     while (last < layout.triangles.size() && (last == first || batch + layout.triangles[last] <= batch_cap))
       batch += layout.triangles[last++];
-    std::vector<std::vector<Tri>> members(last - first);
-    for (size_t c = first; c < last; ++c) members[c - first].reserve(layout.triangles[c]);
-    for_each_spilled(spill.path(), [&](const Tri& t) {
-      const uint32_t c = layout.chunk_of_cell[layout.grid.cell_of(positions, t)];
-      if (c >= first && c < last) members[c - first].push_back(t);
-    });
+    write_batch(spill.path(), positions, layout, first, last, output_dir, written);
     ++layout.passes;
-    for (size_t c = first; c < last; ++c) {
-      const Chunk chunk = make_chunk(positions, members[c - first], local_of);
-      std::vector<Tri>().swap(members[c - first]);
-      border.add(chunk, static_cast<uint32_t>(c));
-      chunks.push_back(write_chunk(output_dir, c, layout.cell_of_chunk[c], layout.grid, chunk));
-      report.largest_chunk = std::max<uint64_t>(report.largest_chunk, chunk.triangles.size());
-    }
     first = last;
   }
   report.passes = layout.passes;
-  report.border_vertices = border.shared().size();
+  report.largest_chunk = written.largest;
+  report.border_vertices = written.border.shared().size();
 
   // Step 4.
-  nlohmann::ordered_json border_json = nlohmann::ordered_json::array();
-  for (const auto& [v, ids] : border.shared()) border_json.push_back({{"vertex", v}, {"chunks", ids}});
-  const nlohmann::ordered_json manifest{
-      {"format", "boundlod-chunks"},
-      {"version", 1},
-      {"input", input.string()},
-      {"listed_vertices", summary.listed_vertices},
-      {"triangles", summary.triangles},
-      {"memory_budget", options.memory_budget},
-      {"bytes_per_triangle", kSimplifyBytesPerTriangle},
-      {"max_chunk_triangles", cap},
-      {"bbox_min", vec_json(lo)},
-      {"bbox_max", vec_json(hi)},
-      {"grid", {layout.grid.n[0], layout.grid.n[1], layout.grid.n[2]}},
-      {"chunks", std::move(chunks)},
-      {"border", std::move(border_json)},
-  };
-  write_file_atomically(output_dir / "manifest.json", manifest.dump(1) + "\n");
+  write_file_atomically(output_dir / "manifest.json",
+                        manifest_text(input, summary, options, cap, layout.grid, written));
   return report;
 }
 

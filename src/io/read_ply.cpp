@@ -391,7 +391,7 @@ template <class Src>
 StreamSummary stream_body(Src& src, MappedFile& map, const PlyHeader& h, TriangleSink& sink) {
   constexpr size_t kBlock = 4096;
   Mesh mesh;
-  VertexData vd{.mesh = mesh, .streaming = true};
+  VertexData vd{.mesh = mesh, .normals = false, .uvs = false, .colors = false, .streaming = true};
   bool positions_known = false;
   uint64_t triangles = 0, listed = 0;
   auto flush = [&] {

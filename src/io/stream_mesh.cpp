@@ -41,7 +41,11 @@ uint32_t corner_vertex(const MappedFile& map, const TextCursor& in, std::string_
 StreamSummary stream_obj(MappedFile& map, TriangleSink& sink) {
   const std::string_view text = map.bytes().substr(utf8_bom_length(map.bytes()));
   ObjScan scan = scan_obj(map.name(), text, false);
-  StreamSummary summary{.listed_vertices = scan.positions.size()};
+  StreamSummary summary{.listed_vertices = scan.positions.size(),
+                        .triangles = 0,
+                        .has_uvs = false,
+                        .has_normals = false,
+                        .has_colors = false};
   sink.vertices(std::move(scan.positions));
 
   TextCursor in(text.data(), text.data() + text.size());
