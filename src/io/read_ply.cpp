@@ -3,7 +3,8 @@
 // One templated walk over the elements serves both encodings; a "source" yields typed values from
 // the in-memory file and knows where it is for error messages. Values are read through a switch on
 // the declared type — no virtual call or stream per value — so a 2M-triangle file reads in well
-// under a second.
+// under a second. The streaming reader (stream_mesh.h, stream_ply below) runs the same walk over a
+// mapped file and hands the triangles on in blocks, so both accept and refuse the same files.
 #include <bit>
 #include <cmath>
 #include <cstdio>

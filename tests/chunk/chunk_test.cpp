@@ -61,7 +61,17 @@ TEST(Chunks, EveryTriangleInExactlyOneChunkAndPositionsBitForBit) {
     EXPECT_TRUE(std::is_sorted(c.global_ids.begin(), c.global_ids.end()));
     for (size_t i = 0; i < c.positions.size(); ++i)
       EXPECT_EQ(std::memcmp(&c.positions[i], &m.positions[c.global_ids[i]], sizeof(Vec3)), 0);
-    for (const Tri& t : c.triangles) from_chunks.push_back(corners(c.positions, t));
+    for (const Tri& t : c.triangles) {
+      from_chunks.push_back(corners(c.positions, t));
+      // Its centroid lies in the chunk's grid cell (up to rounding at the cell's faces).
+      for (int k = 0; k < 3; ++k) {
+        const double lo = manifest["bbox_min"][k], hi = manifest["bbox_max"][k];
+        const double n = manifest["grid"][k], i = entry["cell"][k], side = (hi - lo) / n;
+        const double centroid = (c.positions[t[0]][k] + c.positions[t[1]][k] + c.positions[t[2]][k]) / 3;
+        EXPECT_GE(centroid, lo + i * side - 1e-12);
+        EXPECT_LE(centroid, lo + (i + 1) * side + 1e-12);
+      }
+    }
     total += c.triangles.size();
   }
   EXPECT_EQ(total, m.triangles.size());
