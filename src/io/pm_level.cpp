@@ -38,6 +38,16 @@ LevelOptions level_options(const PmPart& p, const FileLevelOptions& o, uint64_t 
 // A target shared as simplify_scene shares it (shared_target.h): one bound order over the parts'
 // continua, a prefix of the file's part removals vanishing where that is cheaper. The level is
 // then within b + D of the input, b the largest bound of the kept parts as stored (part_removals.h).
+// One part's level into the file's: its mesh as a part, its bounds into the largest.
+void add_part_level(FileLevel& out, const PmPart& p, Level level) {
+  out.bound = std::max(out.bound, level.bound);
+  out.mapping_bound = std::max(out.mapping_bound, with_rounding(level.mapping_bound, level.rounding));
+  out.certified_bound = std::max(out.certified_bound, level.certified_bound);
+  out.triangles += level.triangles;
+  Part part{.name = p.name, .material = p.material, .transform = p.transform, .mesh = std::move(level.mesh)};
+  out.scene.parts.push_back(std::move(part));
+}
+
 FileLevel shared_file_level(const PmFile& file, uint32_t target) {
   std::vector<const ProgressiveMesh*> pms;
   std::vector<size_t> caps;
@@ -53,13 +63,7 @@ FileLevel shared_file_level(const PmFile& file, uint32_t target) {
     const PmPart& p = file.parts[k];
     out.input_triangles += p.pm.triangles_after.front();
     if (gone[k]) continue;
-    Level level = level_at(p.pm, chosen.steps[k], {.bake = p.transform});
-    out.bound = std::max(out.bound, level.bound);
-    out.mapping_bound = std::max(out.mapping_bound, with_rounding(level.mapping_bound, level.rounding));
-    out.certified_bound = std::max(out.certified_bound, level.certified_bound);
-    out.triangles += level.triangles;
-    Part part{.name = p.name, .material = p.material, .transform = p.transform, .mesh = std::move(level.mesh)};
-    out.scene.parts.push_back(std::move(part));
+    add_part_level(out, p, level_at(p.pm, chosen.steps[k], {.bake = p.transform}));
   }
   if (chosen.parts_removed == 0) return out;
   const double d = order.distance[chosen.parts_removed - 1];
@@ -92,12 +96,7 @@ FileLevel extract_file_level(const PmFile& file, const FileLevelOptions& options
     const LevelOptions lo = level_options(p, options, out.input_triangles, file.parts.size());
     Level level = extract_level(p.pm, lo);
     out.over_limit = out.over_limit || level.bound > lo.max_error;
-    out.bound = std::max(out.bound, level.bound);
-    out.mapping_bound = std::max(out.mapping_bound, with_rounding(level.mapping_bound, level.rounding));
-    out.certified_bound = std::max(out.certified_bound, level.certified_bound);
-    out.triangles += level.triangles;
-    Part part{.name = p.name, .material = p.material, .transform = p.transform, .mesh = std::move(level.mesh)};
-    out.scene.parts.push_back(std::move(part));
+    add_part_level(out, p, std::move(level));
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "brute_max.h"
 #include "certify/cover.h"
 #include "certify/point_triangle.h"
 #include "certify/triangle_tree.h"
@@ -22,21 +23,7 @@ using geom::test::Rng;
 
 constexpr int kGrid = 20;  // samples per edge of P
 
-double brute_max(const certify::Corners& p, const Mesh& to) {
-  double worst = 0;
-  for (int i = 0; i <= kGrid; ++i)
-    for (int j = 0; i + j <= kGrid; ++j) {
-      const Vec3 x = p[0] + (double(i) / kGrid) * (p[1] - p[0]) + (double(j) / kGrid) * (p[2] - p[0]);
-      double best = HUGE_VAL;
-      for (const Tri& t : to.triangles) {
-        const Vec3 q =
-            measure::closest_point_on_triangle(x, to.positions[t[0]], to.positions[t[1]], to.positions[t[2]]);
-        best = std::min(best, length(x - q));
-      }
-      worst = std::max(worst, best);
-    }
-  return worst;
-}
+double brute_max(const certify::Corners& p, const Mesh& to) { return test::brute_max(p, to, kGrid); }
 
 enum class Sheet { Smooth, Hole, TwoLayers, Fold, Fin, Duplicates, SplitVertices, Count };
 

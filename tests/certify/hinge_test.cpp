@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 
+#include "brute_max.h"
 #include "certify/hinge.h"
 #include "certify/point_triangle.h"
 #include "certify/triangle_tree.h"
@@ -23,21 +24,7 @@ using geom::test::Rng;
 
 constexpr int kGrid = 24;
 
-double brute_max(const certify::Corners& p, const Mesh& to) {
-  double worst = 0;
-  for (int i = 0; i <= kGrid; ++i)
-    for (int j = 0; i + j <= kGrid; ++j) {
-      const Vec3 x = p[0] + (double(i) / kGrid) * (p[1] - p[0]) + (double(j) / kGrid) * (p[2] - p[0]);
-      double best = HUGE_VAL;
-      for (const Tri& t : to.triangles) {
-        const Vec3 q =
-            measure::closest_point_on_triangle(x, to.positions[t[0]], to.positions[t[1]], to.positions[t[2]]);
-        best = std::min(best, length(x - q));
-      }
-      worst = std::max(worst, best);
-    }
-  return worst;
-}
+double brute_max(const certify::Corners& p, const Mesh& to) { return test::brute_max(p, to, kGrid); }
 
 Vec3 random_point(Rng& rng, double s) { return {rng.uniform(-s, s), rng.uniform(-s, s), rng.uniform(-s, s)}; }
 
