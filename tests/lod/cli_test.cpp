@@ -135,7 +135,8 @@ TEST(LodCli, PartsVanishFromTheFarLevelsOfAScene) {
     const CliRun objs = run_cli(dir, "lod \"" + (dir / "scene.obj").string() + "\" -o \"" + (dir / "lv.obj").string() +
                                          "\" --quiet --no-certify --json");
     ASSERT_EQ(objs.exit_code, 0) << objs.out;
-    const auto& obj_levels = nlohmann::json::parse(objs.out)["scene_levels"];
+    const nlohmann::json obj_levels =
+        nlohmann::json::parse(objs.out)["scene_levels"];  // a copy: the parsed document is a temporary
     for (size_t k = 0; k < obj_levels.size(); ++k) {
       const Scene level = read_scene(dir / ("lv_lod" + std::to_string(k) + ".obj"));
       EXPECT_EQ(level.parts.size(), obj_levels[k]["parts_kept"].get<size_t>()) << "file " << k;
