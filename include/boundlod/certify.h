@@ -69,7 +69,7 @@ CertifiedDistance certify_one_sided(const Mesh& from, const Mesh& to, const Cert
 bool certify_within(const Mesh& a, const Mesh& b, double limit, const CertifyOptions& options = {});
 
 // b prepared once for many certify_within / certify_hausdorff calls against it (its search tree is built here, not
-// per call): the one call's --error search certifies many levels against one input. b must
+// per call): an --error search or an LOD chain certifies many levels against one input. b must
 // outlive it.
 class CertifyTarget {
  public:
@@ -77,15 +77,17 @@ class CertifyTarget {
   ~CertifyTarget();
   CertifyTarget(const CertifyTarget&) = delete;
   CertifyTarget& operator=(const CertifyTarget&) = delete;
+  const Mesh& mesh() const;  // b
   struct Data;
 
  private:
-  friend bool certify_within(const Mesh& a, const CertifyTarget& b, double limit, const CertifyOptions& options);
   friend CertifiedDistance certify_hausdorff(const Mesh& a, const CertifyTarget& b, const CertifyOptions& options);
   std::unique_ptr<Data> data_;
 };
 
-// The same answers as with b's mesh, up to rounding allowances.
+// The same answers as with b's mesh, up to rounding allowances. A target also remembers the
+// points that made earlier runs give up (give_up_above, certify_within's limit) and tries them
+// first: the next level of a search is often farther than its limit at the same place.
 bool certify_within(const Mesh& a, const CertifyTarget& b, double limit, const CertifyOptions& options = {});
 CertifiedDistance certify_hausdorff(const Mesh& a, const CertifyTarget& b, const CertifyOptions& options = {});
 

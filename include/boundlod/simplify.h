@@ -27,6 +27,8 @@
 
 namespace boundlod {
 
+class CertifyTarget;  // certify.h
+
 enum class Strategy {
   Lazy,      // §7.1: affected edges are marked dirty and re-evaluated when they reach the top
   Complete,  // §3.1: every affected edge is re-evaluated right after each collapse
@@ -216,6 +218,9 @@ struct LevelOptions {
   // levels coarser than the one the mapping proves are searched for the coarsest one certified
   // within it (docs/certify.md: a search, not a guarantee of the coarsest). Not with `bake`.
   bool certify = true;
+  // With certify: a CertifyTarget of pm.base (certify.h), shared by the levels of one chain or
+  // search so that the input's tree is built once. nullptr: one is made per call.
+  const CertifyTarget* certify_target = nullptr;
 };
 
 struct Level {

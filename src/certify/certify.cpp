@@ -186,71 +186,57 @@ void remember(WitnessCache& cache, Witness w) {
   if (cache.witnesses.size() > kMaxWitnesses) cache.witnesses.pop_back();
 }
 
-// b's tree given (built for Setup s); a's built here when both directions are wanted. With a
-// cache (a CertifyTarget's) and a finite give_up_above, its witnesses are tried first and the
-// point that makes this run give up is added.
-CertifiedDistance certify_directions(const Mesh& a, const Mesh& b, const certify::TriangleTree& tree_b, const Setup& s,
-                                     const CertifyOptions& o, bool both, WitnessCache* cache = nullptr) {
-  std::optional<certify::TriangleTree> tree_a;
-  const bool deciding = cache && both && std::isfinite(o.give_up_above);
-  if (deciding) {
-    tree_a.emplace(a, s.abs_error);
-    const std::lock_guard<std::mutex> lock(cache->mutex);
-    const double lower = witnessed_lower(*cache, *tree_a, tree_b);
-    if (lower > o.give_up_above) {
-      CertifiedDistance r;
-      r.lower = lower;
-      r.upper = HUGE_VAL;
-      r.exceeded = true;
-      return r;
-    }
-  }
-  auto record = [&](const certify::Direction& d, bool on_b) {
-    if (!deciding || !(d.lower() > 0)) return;  // L > 0: its witness is set
-    const certify::Direction::Witness& w = d.witness();
-    const Mesh& from = on_b ? b : a;
-    const Tri& t = from.triangles[w.triangle];
-    const std::lock_guard<std::mutex> lock(cache->mutex);
-    remember(*cache, {.on_b = on_b,
-                      .triangle = {from.positions[t[0]], from.positions[t[1]], from.positions[t[2]]},
-                      .point = w.point,
-                      .slack = w.slack});
-  };
+// What made a run give up: the point of the direction (a → b, or b → a: on_b) whose lower bound
+// exceeded give_up_above.
+struct GaveUp {
+  bool on_b = false;
+  certify::Direction::Witness at;
+};
+
+struct Certified {
+  CertifiedDistance distance;
+  std::optional<GaveUp> gave_up;
+};
+
+std::optional<GaveUp> gave_up_at(const certify::Direction& d, bool on_b, double give_up) {
+  if (!(d.lower() > give_up) || !(d.lower() > 0)) return std::nullopt;  // L > 0: its witness is set
+  return GaveUp{.on_b = on_b, .at = d.witness()};
+}
+
+// b's tree given (built for Setup s); a's (when both directions are wanted) given or built here.
+Certified certify_directions(const Mesh& a, const certify::TriangleTree& tree_b, const certify::TriangleTree* tree_a,
+                             const Mesh& b, const Setup& s, const CertifyOptions& o, bool both) {
   certify::Direction ab(a, tree_b, s.midpoint_slack, o.a_bounds, o.give_up_above);
   if (ab.lower() > o.give_up_above) {
     // Decided while its corners were queried: the intervals are not (upper stays +∞).
-    record(ab, false);
     CertifiedDistance r;
     r.lower = r.a_to_b_lower = ab.lower();
     r.upper = r.a_to_b_upper = HUGE_VAL;
     r.queries = ab.queries();
     r.exceeded = true;
-    return r;
+    return {r, gave_up_at(ab, false, o.give_up_above)};
   }
+  std::optional<certify::TriangleTree> built_a;
   std::optional<certify::Direction> ba;
   std::vector<certify::Direction*> dirs{&ab};
   if (both) {
-    if (!tree_a) tree_a.emplace(a, s.abs_error);
+    if (!tree_a) tree_a = &built_a.emplace(a, s.abs_error);
     ba.emplace(b, *tree_a, s.midpoint_slack, std::span<const double>{}, o.give_up_above);
     dirs.push_back(&*ba);
   }
   if (ba && ba->lower() > o.give_up_above) {
-    record(*ba, true);
     CertifiedDistance r = result_of(ab, nullptr, Outcome{.converged = true, .exceeded = true});  // ab's is whole
     r.b_to_a_lower = ba->lower();
     r.b_to_a_upper = r.upper = HUGE_VAL;
     r.lower = std::max(r.lower, ba->lower());
     r.queries += ba->queries();
-    return r;
+    return {r, gave_up_at(*ba, true, o.give_up_above)};
   }
   const CertifiedDistance r = result_of(ab, ba ? &*ba : nullptr, run_value(dirs, o, s));
-  if (r.exceeded) {
-    if (ab.lower() > o.give_up_above)
-      record(ab, false);
-    else if (ba)
-      record(*ba, true);
-  }
-  return r;
+  std::optional<GaveUp> why;
+  if (r.exceeded) why = gave_up_at(ab, false, o.give_up_above);
+  if (r.exceeded && !why && ba) why = gave_up_at(*ba, true, o.give_up_above);
+  return {r, why};
 }
 
 CertifiedDistance certify_meshes(const Mesh& a, const Mesh& b, const CertifyOptions& o, bool both) {
@@ -259,7 +245,7 @@ CertifiedDistance certify_meshes(const Mesh& a, const Mesh& b, const CertifyOpti
   const bool a_has = !a.triangles.empty(), b_has = !b.triangles.empty();
   if (!a_has || !b_has) return empty_sides(a_has, b_has, both, o.give_up_above);
   const Setup s = setup_for(a, b);
-  return certify_directions(a, b, certify::TriangleTree(b, s.abs_error), s, o, both);
+  return certify_directions(a, certify::TriangleTree(b, s.abs_error), nullptr, b, s, o, both).distance;
 }
 
 }  // namespace
@@ -274,33 +260,22 @@ CertifiedDistance certify_one_sided(const Mesh& from, const Mesh& to, const Cert
 
 namespace {
 
-bool within(const Mesh& a, const Mesh& b, const certify::TriangleTree& tree_b, const Setup& s, double limit,
-            const CertifyOptions& options) {
-  // A point farther than the limit found among either side's corners decides it at once.
-  certify::Direction ab(a, tree_b, s.midpoint_slack, options.a_bounds, limit);
-  if (ab.lower() > limit) return false;
-  const certify::TriangleTree tree_a(a, s.abs_error);
-  certify::Direction ba(b, tree_a, s.midpoint_slack, {}, limit);
-  if (ba.lower() > limit) return false;
-  const Outcome out = run({&ab, &ba}, options, s, limit);
-  return !out.exceeded && out.converged;
+// Decision form as a measurement: with an infinite tolerance the value run stops at once and the
+// decision run (every U ≤ limit, or a point past it) is all the work.
+CertifyOptions deciding(double limit, const CertifyOptions& options) {
+  CertifyOptions o = options;
+  o.tolerance = HUGE_VAL;
+  o.give_up_above = limit;
+  return o;
 }
 
-bool trivially(const Mesh& a, const Mesh& b, double limit, const CertifyOptions& options, bool& answer) {
-  if (!options.a_bounds.empty() && options.a_bounds.size() != a.triangles.size())
-    throw std::invalid_argument("certify_within: a_bounds must have one entry per triangle of a");
-  if (!a.triangles.empty() && !b.triangles.empty()) return false;
-  answer = a.triangles.empty() && b.triangles.empty() && limit >= 0;
-  return true;
-}
+bool decided_within(const CertifiedDistance& d, double limit) { return !d.exceeded && d.converged && d.upper <= limit; }
 
 }  // namespace
 
 bool certify_within(const Mesh& a, const Mesh& b, double limit, const CertifyOptions& options) {
-  bool answer = false;
-  if (trivially(a, b, limit, options, answer)) return answer;
-  const Setup s = setup_for(a, b);
-  return within(a, b, certify::TriangleTree(b, s.abs_error), s, limit, options);
+  if (!(limit >= 0)) return false;
+  return decided_within(certify_hausdorff(a, b, deciding(limit, options)), limit);
 }
 
 // Its tree is built for coordinates up to twice b's largest: every bound's rounding allowance is
@@ -318,22 +293,48 @@ CertifyTarget::CertifyTarget(const Mesh& b) {
       new Data{.mesh = b, .capacity = capacity, .tree = certify::TriangleTree(b, setup_at(capacity).abs_error)});
 }
 CertifyTarget::~CertifyTarget() = default;
+const Mesh& CertifyTarget::mesh() const { return data_->mesh; }
 
 bool certify_within(const Mesh& a, const CertifyTarget& b, double limit, const CertifyOptions& options) {
-  const CertifyTarget::Data& d = *b.data_;
-  bool answer = false;
-  if (trivially(a, d.mesh, limit, options, answer)) return answer;
-  if (certify::max_abs_coordinate(a, a) > d.capacity) return certify_within(a, d.mesh, limit, options);
-  return within(a, d.mesh, d.tree, setup_at(d.capacity), limit, options);
+  if (!(limit >= 0)) return false;
+  return decided_within(certify_hausdorff(a, b, deciding(limit, options)), limit);
 }
 
+// With a finite give_up_above the cached witnesses are tried first, and the point that makes
+// this run give up is cached for the next.
 CertifiedDistance certify_hausdorff(const Mesh& a, const CertifyTarget& b, const CertifyOptions& options) {
   const CertifyTarget::Data& d = *b.data_;
   if (a.triangles.empty() || d.mesh.triangles.empty() || certify::max_abs_coordinate(a, a) > d.capacity)
     return certify_hausdorff(a, d.mesh, options);
   if (!options.a_bounds.empty() && options.a_bounds.size() != a.triangles.size())
     throw std::invalid_argument("certify: a_bounds must have one entry per triangle of a");
-  return certify_directions(a, d.mesh, d.tree, setup_at(d.capacity), options, true, &d.witnesses);
+  const Setup s = setup_at(d.capacity);
+  if (!std::isfinite(options.give_up_above))
+    return certify_directions(a, d.tree, nullptr, d.mesh, s, options, true).distance;
+  const certify::TriangleTree tree_a(a, s.abs_error);
+  WitnessCache& cache = d.witnesses;
+  {
+    const std::lock_guard<std::mutex> lock(cache.mutex);
+    const double lower = witnessed_lower(cache, tree_a, d.tree);
+    if (lower > options.give_up_above) {
+      CertifiedDistance r;
+      r.lower = lower;
+      r.upper = HUGE_VAL;
+      r.exceeded = true;
+      return r;
+    }
+  }
+  const Certified c = certify_directions(a, d.tree, &tree_a, d.mesh, s, options, true);
+  if (c.gave_up) {
+    const Mesh& from = c.gave_up->on_b ? d.mesh : a;
+    const Tri& t = from.triangles[c.gave_up->at.triangle];
+    const std::lock_guard<std::mutex> lock(cache.mutex);
+    remember(cache, {.on_b = c.gave_up->on_b,
+                     .triangle = {from.positions[t[0]], from.positions[t[1]], from.positions[t[2]]},
+                     .point = c.gave_up->at.point,
+                     .slack = c.gave_up->at.slack});
+  }
+  return c.distance;
 }
 
 }  // namespace boundlod

@@ -5,7 +5,9 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <optional>
 
+#include "boundlod/certify.h"
 #include "boundlod/error.h"
 #include "boundlod/io.h"
 #include "boundlod/lod.h"
@@ -32,10 +34,10 @@ void check_options(const LodOptions& o) {
     throw UsageError("the largest bound of a level must be > 0 (infinity: no limit)");
 }
 
-LodLevel make_level(const ProgressiveMesh& pm, size_t steps, bool certify) {
+LodLevel make_level(const ProgressiveMesh& pm, size_t steps, const CertifyTarget* target) {
   // Float32, as every writer stores it. Certified bounds are not monotone along the chain; the
   // chain raises each to the finer levels' below, which the switching distances need.
-  Level stored = level_at(pm, steps, {.certify = certify});
+  Level stored = level_at(pm, steps, {.certify = target != nullptr, .certify_target = target});
   LodLevel level;
   level.steps = stored.steps;
   level.triangles = stored.triangles;
@@ -67,13 +69,13 @@ std::vector<size_t> halving_steps(const ProgressiveMesh& pm, uint32_t n, const L
 
 // For each e (ascending): the coarsest level either proof keeps within e as stored (extract_level
 // with a max_error; the mapping's alone without certification).
-std::vector<size_t> error_steps(const ProgressiveMesh& pm, std::vector<double> errors, bool certify) {
+std::vector<size_t> error_steps(const ProgressiveMesh& pm, std::vector<double> errors, const CertifyTarget* target) {
   std::sort(errors.begin(), errors.end());
   std::vector<size_t> steps;
   const double rounding = continuum_rounding(pm);
   for (double e : errors) {
-    const size_t k =
-        certify ? extract_level(pm, {.max_error = e, .certify = true}).steps : steps_within_written(pm, e, rounding);
+    const size_t k = target ? extract_level(pm, {.max_error = e, .certify = true, .certify_target = target}).steps
+                            : steps_within_written(pm, e, rounding);
     if (k == 0) continue;
     if (!steps.empty() && pm.triangles_after[k] >= pm.triangles_after[steps.back()]) continue;
     steps.push_back(k);
@@ -160,7 +162,10 @@ double largest_bound(const LodOptions& o, double diagonal) {
 // The chain of levels after `steps[i]` collapses, level i + 1 serving from scene level
 // scene_levels[i]; it stops at a level that is not smaller or whose bound is over the limit.
 LodChain chain_at(const Mesh& input, const ProgressiveMesh& pm, const std::vector<size_t>& steps,
-                  const std::vector<uint32_t>& scene_levels, const LodOptions& options) {
+                  const std::vector<uint32_t>& scene_levels, const LodOptions& options,
+                  const CertifyTarget* target = nullptr) {
+  std::optional<CertifyTarget> own;  // one tree of the input for every level's certification
+  if (options.certify && !target) target = &own.emplace(pm.base);
   LodChain chain;
   chain.view = options.view;
   chain.sphere = bounding_sphere(input);
@@ -175,7 +180,7 @@ LodChain chain_at(const Mesh& input, const ProgressiveMesh& pm, const std::vecto
 
   const double largest = largest_bound(options, chain.bbox_diagonal);
   for (size_t i = 0; i < steps.size(); ++i) {
-    LodLevel level = make_level(pm, steps[i], options.certify);
+    LodLevel level = make_level(pm, steps[i], options.certify ? target : nullptr);
     if (level.triangles >= chain.levels.back().triangles) break;
     if (std::max(level.bound, chain.levels.back().bound) > largest) break;  // the bound it will carry
     level.scene_level = scene_levels[i];
@@ -300,12 +305,15 @@ void add_vanished_level(LodChain& chain, double bound, double distance, uint32_t
 LodChain build_lod_chain(const Mesh& input, const ProgressiveMesh& pm, const LodOptions& options) {
   check_options(options);
   check_pm(pm);
+  std::optional<CertifyTarget> target;
+  if (options.certify) target.emplace(pm.base);
+  const CertifyTarget* shared = target ? &*target : nullptr;
   const std::vector<size_t> steps = options.errors.empty()
                                         ? halving_steps(pm, static_cast<uint32_t>(input.triangles.size()), options)
-                                        : error_steps(pm, options.errors, options.certify);
+                                        : error_steps(pm, options.errors, shared);
   std::vector<uint32_t> scene_levels(steps.size());
   std::iota(scene_levels.begin(), scene_levels.end(), 1u);
-  return chain_at(input, pm, steps, scene_levels, options);
+  return chain_at(input, pm, steps, scene_levels, options, shared);
 }
 
 std::vector<LodChain> build_scene_lod_chains(const std::vector<LodPartInput>& parts, const LodOptions& options) {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
+#include "boundlod/certify.h"
 #include "boundlod/io.h"
 #include "geom/round_up.h"
 #include "mesh/float32.h"
@@ -78,7 +80,10 @@ namespace {
 void certify_level(const ProgressiveMesh& pm, Level& level, const LevelOptions& options) {
   if (!options.certify || !detail::is_identity(options.bake)) return;
   const std::vector<double> seeds = detail::stored_triangle_bounds(pm, level.steps, level.rounding);
-  level.certified_bound = detail::certified_upper(detail::stored_mesh(level.mesh, options.precision), pm.base, seeds);
+  const Mesh stored = detail::stored_mesh(level.mesh, options.precision);
+  std::optional<CertifyTarget> own;
+  const CertifyTarget& input = options.certify_target ? *options.certify_target : own.emplace(pm.base);
+  level.certified_bound = detail::certified_upper(stored, input, seeds);
   level.bound = std::min(level.bound, level.certified_bound);
 }
 
@@ -152,9 +157,15 @@ Level extract_level(const ProgressiveMesh& pm, const LevelOptions& options) {
       auto far = std::partition_point(pm.collapses.begin() + proved, pm.collapses.end(),
                                       [&](const CollapseRecord& c) { return c.bound <= reach; });
       const size_t last = std::min(steps, static_cast<size_t>(far - pm.collapses.begin()));
+      std::optional<CertifyTarget> own;
+      const CertifyTarget& input = options.certify_target ? *options.certify_target : own.emplace(pm.base);
       const detail::CertifiedLevel found =
-          detail::search_certified(pm, proved, last, options.max_error, options.precision);
-      if (found.steps == proved) return level_at(pm, proved, options);
+          detail::search_certified(pm, input, proved, last, options.max_error, options.precision);
+      if (found.steps == proved) {
+        LevelOptions shared = options;
+        shared.certify_target = &input;
+        return level_at(pm, proved, shared);
+      }
       // The search certified this level as it is stored (the same extraction and rounding).
       LevelOptions uncertified = options;
       uncertified.certify = false;

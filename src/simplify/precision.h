@@ -51,7 +51,7 @@ Mesh stored_mesh(const Mesh& level, Precision precision);
 // triangle_bounds plus the rounding, rounded up. The certifier's seeds for LOD → input.
 std::vector<double> stored_triangle_bounds(const ProgressiveMesh& pm, size_t steps, double rounding);
 // The certified upper bound (1 % tolerance) of H(stored level, pm.base), seeded with `seeds`.
-double certified_upper(const Mesh& stored, const Mesh& input, std::span<const double> seeds);
+double certified_upper(const Mesh& stored, const CertifyTarget& input, std::span<const double> seeds);
 // The coarsest level in (proved, last] found certified within e (proved when none is), by the
 // search described in stored_level.cpp, with its certified upper bound (+∞ for `proved`: the
 // mapping proved it, nothing was certified).
@@ -59,6 +59,7 @@ struct CertifiedLevel {
   size_t steps = 0;
   double upper = 0;
 };
-CertifiedLevel search_certified(const ProgressiveMesh& pm, size_t proved, size_t last, double e, Precision precision);
+CertifiedLevel search_certified(const ProgressiveMesh& pm, const CertifyTarget& input, size_t proved, size_t last,
+                                double e, Precision precision);
 
 }  // namespace boundlod::detail

@@ -134,17 +134,24 @@ void take_shared_levels(const Scene& scene, const SimplifyOptions& options, Scen
 // lowers b, so each prefix is checked with its own b.
 void vanish_within_error(const Scene& scene, const SimplifyOptions& options, SceneSimplifyResult& out) {
   const detail::PartRemovalOrder order = detail::part_removal_order(scene, options.max_error);
-  std::vector<uint8_t> gone(out.parts.size(), 0);
+  // left[j]: the largest bound of the parts that stay when the first j of the order are gone
+  // (−1: none with triangles stays): those never in the order, and the order's suffix from j.
+  const size_t n = order.parts.size();
+  std::vector<uint8_t> in_order(out.parts.size(), 0);
+  for (size_t k : order.parts) in_order[k] = 1;
+  std::vector<double> left(n + 1, -1);
+  for (size_t k = 0; k < out.parts.size(); ++k)
+    if (!in_order[k] && !scene.parts[k].mesh.triangles.empty()) left[n] = std::max(left[n], out.parts[k].bound);
+  for (size_t j = n; j-- > 0;) {
+    const size_t k = order.parts[j];
+    left[j] = scene.parts[k].mesh.triangles.empty() ? left[j + 1] : std::max(left[j + 1], out.parts[k].bound);
+  }
   size_t take = 0;
   double take_bound = 0;
-  for (size_t j = 0; j < order.parts.size(); ++j) {
-    gone[order.parts[j]] = 1;
-    double b = 0;
-    bool any_left = false;
-    for (size_t k = 0; k < out.parts.size(); ++k)
-      if (!gone[k] && !scene.parts[k].mesh.triangles.empty()) b = std::max(b, out.parts[k].bound), any_left = true;
-    const double bound = geom::add_up(b, order.distance[j]);
-    if (any_left && bound <= options.max_error) take = j + 1, take_bound = bound;
+  for (size_t j = 0; j < n; ++j) {
+    if (left[j + 1] < 0) continue;
+    const double bound = geom::add_up(left[j + 1], order.distance[j]);
+    if (bound <= options.max_error) take = j + 1, take_bound = bound;
   }
   for (size_t j = 0; j < take; ++j) {
     SimplifyResult& r = out.parts[order.parts[j]];

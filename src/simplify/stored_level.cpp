@@ -45,10 +45,12 @@ uint64_t split_budget(const Mesh& stored, const Mesh& input) {
 
 }  // namespace
 
-double certified_upper(const Mesh& stored, const Mesh& input, std::span<const double> seeds) {
-  return certify_hausdorff(
-             stored, input,
-             {.tolerance = 0, .relative_tolerance = 0.01, .max_splits = split_budget(stored, input), .a_bounds = seeds})
+double certified_upper(const Mesh& stored, const CertifyTarget& input, std::span<const double> seeds) {
+  return certify_hausdorff(stored, input,
+                           {.tolerance = 0,
+                            .relative_tolerance = 0.01,
+                            .max_splits = split_budget(stored, input.mesh()),
+                            .a_bounds = seeds})
       .upper;
 }
 
@@ -60,7 +62,8 @@ double certified_upper(const Mesh& stored, const Mesh& input, std::span<const do
 // docs/certify.md). A probe measures the level (1 % tolerance) and gives up as soon as a point
 // farther than e is found, so the level found comes with its certified bound: it is not
 // certified again.
-CertifiedLevel search_certified(const ProgressiveMesh& pm, size_t proved, size_t last, double e, Precision precision) {
+CertifiedLevel search_certified(const ProgressiveMesh& pm, const CertifyTarget& input, size_t proved, size_t last,
+                                double e, Precision precision) {
   CertifiedLevel found{.steps = proved, .upper = std::numeric_limits<double>::infinity()};
   size_t hi = last;  // found.steps: within e (by the mapping or certified); (found.steps, hi]: unknown
   // Fine levels (e ≈ 0.1 % of the diagonal) fail probe after probe at the work limit, each costing
@@ -69,7 +72,6 @@ CertifiedLevel search_certified(const ProgressiveMesh& pm, size_t proved, size_t
   // A probe costs a certification; the last few would gain under 1 % of the triangles (a
   // collapse removes about two): stop when the unknown range is that small.
   constexpr double kResolution = 0.01;
-  const CertifyTarget input(pm.base);  // its tree built once for every probe
   double lo_triangles = static_cast<double>(pm.base.triangles.size()) - 2.0 * static_cast<double>(proved);
   int failures = 0;
   while (found.steps < hi && failures < kMaxFailures &&
