@@ -1,8 +1,13 @@
 #include "certify/branch_bound.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/partitioner.h>
 
 #include "certify/hinge.h"
 #include "certify/round.h"
@@ -14,45 +19,113 @@ Vec3 midpoint(Vec3 a, Vec3 b) { return 0.5 * (a + b); }
 
 }  // namespace
 
+namespace {
+
+// The constructor's units of parallel work: blocks of this many triangles of `from`. A block's
+// answers depend on the block alone (its queries are hinted by its own previous answer), so the
+// result is the same for any number of threads.
+constexpr uint32_t kBlock = 2048;
+
+uint32_t blocks_of(size_t triangles) { return static_cast<uint32_t>((triangles + kBlock - 1) / kBlock); }
+
+}  // namespace
+
 Direction::Direction(const Mesh& from, const TriangleTree& to, double midpoint_slack, std::span<const double> seeds,
                      double give_up)
     : to_(to), midpoint_slack_(midpoint_slack) {
   // Corners first: their distances give L before any triangle is bounded, so seeded triangles
   // already below it need no bound of their own.
   std::vector<Nearest> at(from.positions.size(), Nearest{.lower = -1, .triangle = 0});
-  uint32_t hint = 0;
+  if (!query_corners(from, at, give_up)) return;  // decided: the caller reads lower() only
+  bound_roots(from, at, seeds);
+}
+
+// Each used vertex is queried once, by the first triangle that uses it; L and its witness are the
+// blocks' largest, the first block's on a tie (as in one pass in triangle order). Returns false
+// once L > give_up (the other blocks then stop early).
+bool Direction::query_corners(const Mesh& from, std::vector<Nearest>& at, double give_up) {
+  constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+  std::vector<uint32_t> owner(from.positions.size(), kNone);
   for (uint32_t i = 0; i < from.triangles.size(); ++i)
-    for (uint32_t v : from.triangles[i]) {
-      if (at[v].lower >= 0) continue;
-      at[v] = query(from.positions[v], hint, 0, i);
-      hint = at[v].triangle;
-      if (lower_ > give_up) return;  // decided: the caller reads lower() only
-    }
-  heap_.reserve(from.triangles.size());
-  for (size_t i = 0; i < from.triangles.size(); ++i) {
-    const Tri& t = from.triangles[i];
-    Item item{.upper = 0,
-              .slack = 0,
-              .corners = {from.positions[t[0]], from.positions[t[1]], from.positions[t[2]]},
-              .nearest = {at[t[0]].triangle, at[t[1]].triangle, at[t[2]].triangle},
-              .candidates = {},
-              .candidate_count = 0,
-              .depth = 0,
-              .root = static_cast<uint32_t>(i)};
-    if (!seeds.empty() && seeds[i] <= lower_) {
-      item.upper = seeds[i];  // never split: the driver stops at a threshold ≥ L
-      item.candidates[0] = item.nearest[0];
-      item.candidate_count = 1;
-    } else {
-      bound_item(item, {});
-      if (!seeds.empty()) item.upper = std::min(item.upper, seeds[i]);
-    }
+    for (uint32_t v : from.triangles[i])
+      if (owner[v] == kNone) owner[v] = i;
+  struct Found {
+    double lower = 0;
+    Witness witness;
+    uint64_t queries = 0;
+  };
+  std::vector<Found> found(blocks_of(from.triangles.size()));
+  std::atomic<bool> decided{false};
+  tbb::parallel_for(
+      tbb::blocked_range<uint32_t>(0, static_cast<uint32_t>(found.size()), 1),
+      [&](const tbb::blocked_range<uint32_t>& r) {
+        for (uint32_t b = r.begin(); b != r.end(); ++b) {
+          Found& f = found[b];
+          const uint32_t end = std::min<uint32_t>((b + 1) * kBlock, from.triangles.size());
+          uint32_t hint = 0;
+          for (uint32_t i = b * kBlock; i < end && !decided.load(std::memory_order_relaxed); ++i)
+            for (uint32_t v : from.triangles[i]) {
+              if (owner[v] != i || at[v].lower >= 0) continue;
+              at[v] = to_.nearest(from.positions[v], hint);
+              hint = at[v].triangle;
+              ++f.queries;
+              if (at[v].lower > f.lower)
+                f.lower = at[v].lower, f.witness = {.point = from.positions[v], .slack = 0, .triangle = i};
+            }
+          if (f.lower > give_up) decided = true;
+        }
+      },
+      tbb::simple_partitioner());
+  for (const Found& f : found) {
+    queries_ += f.queries;
+    if (f.lower > lower_) lower_ = f.lower, witness_ = f.witness;
+  }
+  return !(lower_ > give_up);
+}
+
+// Every triangle's U (blocks in parallel; bound_item reads L only), then the heap of those above L.
+void Direction::bound_roots(const Mesh& from, const std::vector<Nearest>& at, std::span<const double> seeds) {
+  heap_.resize(from.triangles.size());
+  tbb::parallel_for(
+      tbb::blocked_range<uint32_t>(0, blocks_of(from.triangles.size()), 1),
+      [&](const tbb::blocked_range<uint32_t>& r) {
+        for (uint32_t b = r.begin(); b != r.end(); ++b) {
+          const uint32_t end = std::min<uint32_t>((b + 1) * kBlock, from.triangles.size());
+          for (uint32_t i = b * kBlock; i < end; ++i) heap_[i] = root_item(from, at, seeds, i);
+        }
+      },
+      tbb::simple_partitioner());
+  size_t kept = 0;
+  for (const Item& item : heap_) {
     if (item.upper <= lower_)
       settled_ = std::max(settled_, item.upper);
     else
-      heap_.push_back(item);
+      heap_[kept++] = item;
   }
+  heap_.resize(kept);
   std::make_heap(heap_.begin(), heap_.end(), lower_priority);
+}
+
+Direction::Item Direction::root_item(const Mesh& from, const std::vector<Nearest>& at, std::span<const double> seeds,
+                                     uint32_t i) const {
+  const Tri& t = from.triangles[i];
+  Item item{.upper = 0,
+            .slack = 0,
+            .corners = {from.positions[t[0]], from.positions[t[1]], from.positions[t[2]]},
+            .nearest = {at[t[0]].triangle, at[t[1]].triangle, at[t[2]].triangle},
+            .candidates = {},
+            .candidate_count = 0,
+            .depth = 0,
+            .root = i};
+  if (!seeds.empty() && seeds[i] <= lower_) {
+    item.upper = seeds[i];  // never split: the driver stops at a threshold ≥ L
+    item.candidates[0] = item.nearest[0];
+    item.candidate_count = 1;
+  } else {
+    bound_item(item, {});
+    if (!seeds.empty()) item.upper = std::min(item.upper, seeds[i]);
+  }
+  return item;
 }
 
 Nearest Direction::query(Vec3 p, uint32_t hint, double slack, uint32_t root) {
@@ -68,7 +141,7 @@ Nearest Direction::query(Vec3 p, uint32_t hint, double slack, uint32_t root) {
 
 // U = min over the candidates (the corners' nearest triangles, then `extra`) of the largest
 // corner distance, plus the item's slack.
-void Direction::bound_item(Item& item, std::span<const uint32_t> extra) {
+void Direction::bound_item(Item& item, std::span<const uint32_t> extra) const {
   std::array<uint32_t, 3 + kMaxCandidates> pool{};
   size_t n = 0;
   auto add = [&](uint32_t c) {

@@ -74,7 +74,10 @@ class Direction {
     uint32_t root = 0;     // the triangle of `from` it is part of
   };
   static bool lower_priority(const Item& a, const Item& b) { return a.upper < b.upper; }
-  void bound_item(Item& item, std::span<const uint32_t> extra);
+  bool query_corners(const Mesh& from, std::vector<Nearest>& at, double give_up);
+  void bound_roots(const Mesh& from, const std::vector<Nearest>& at, std::span<const double> seeds);
+  Item root_item(const Mesh& from, const std::vector<Nearest>& at, std::span<const double> seeds, uint32_t i) const;
+  void bound_item(Item& item, std::span<const uint32_t> extra) const;
   void push(Item item);
   void split(const Item& p);
   Nearest query(Vec3 p, uint32_t hint, double slack, uint32_t root);
