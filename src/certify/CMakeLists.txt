@@ -6,6 +6,7 @@ target_sources(boundlod PRIVATE
   cover.cpp
   hinge.cpp
   certify.cpp
+  memory.cpp
   plane.cpp
   point_triangle.cpp
   triangle_tree.cpp

@@ -30,25 +30,26 @@ uint32_t blocks_of(size_t triangles) { return static_cast<uint32_t>((triangles +
 
 }  // namespace
 
-Direction::Direction(const Mesh& from, const TriangleTree& to, double midpoint_slack, std::span<const double> seeds,
-                     double give_up)
+Direction::Direction(const Mesh& from, const TriangleTree& to, double midpoint_slack, const Start& start)
     : to_(to), midpoint_slack_(midpoint_slack) {
   // Corners first: their distances give L before any triangle is bounded, so seeded triangles
   // already below it need no bound of their own.
   std::vector<Nearest> at(from.positions.size(), Nearest{.lower = -1, .triangle = 0});
-  if (!query_corners(from, at, give_up)) return;  // decided: the caller reads lower() only
-  bound_roots(from, at, seeds);
+  if (!query_corners(from, at, start)) return;  // decided: the caller reads lower() only
+  bound_roots(from, at, start);
 }
 
 // Each used vertex is queried once, by the first triangle that uses it; L and its witness are the
 // blocks' largest, the first block's on a tie (as in one pass in triangle order). Returns false
 // once L > give_up (the other blocks then stop early).
-bool Direction::query_corners(const Mesh& from, std::vector<Nearest>& at, double give_up) {
+bool Direction::query_corners(const Mesh& from, std::vector<Nearest>& at, const Start& start) {
   constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+  const double give_up = start.give_up;
   std::vector<uint32_t> owner(from.positions.size(), kNone);
-  for (uint32_t i = 0; i < from.triangles.size(); ++i)
+  for (uint32_t i = 0; i < from.triangles.size(); ++i) {
     for (uint32_t v : from.triangles[i])
       if (owner[v] == kNone) owner[v] = i;
+  }
   struct Found {
     double lower = 0;
     Witness witness;
@@ -69,36 +70,37 @@ bool Direction::query_corners(const Mesh& from, std::vector<Nearest>& at, double
               at[v] = to_.nearest(from.positions[v], hint);
               hint = at[v].triangle;
               ++f.queries;
-              if (at[v].lower > f.lower)
-                f.lower = at[v].lower, f.witness = {.point = from.positions[v], .slack = 0, .triangle = i};
+              if (!(at[v].lower > f.lower)) continue;
+              f.lower = at[v].lower, f.witness = {.point = from.positions[v], .slack = 0, .triangle = i};
+              if (f.lower > give_up) decided = true;
             }
-          if (f.lower > give_up) decided = true;
         }
       },
       tbb::simple_partitioner());
   for (const Found& f : found) {
     queries_ += f.queries;
-    if (f.lower > lower_) lower_ = f.lower, witness_ = f.witness;
+    if (f.lower > lower_) lower_ = f.lower, witness_ = f.witness;  // a start point's on a tie
   }
   return !(lower_ > give_up);
 }
 
 // Every triangle's U (blocks in parallel; bound_item reads L only), then the heap of those above L.
-void Direction::bound_roots(const Mesh& from, const std::vector<Nearest>& at, std::span<const double> seeds) {
+void Direction::bound_roots(const Mesh& from, const std::vector<Nearest>& at, const Start& start) {
   heap_.resize(from.triangles.size());
   tbb::parallel_for(
       tbb::blocked_range<uint32_t>(0, blocks_of(from.triangles.size()), 1),
       [&](const tbb::blocked_range<uint32_t>& r) {
         for (uint32_t b = r.begin(); b != r.end(); ++b) {
           const uint32_t end = std::min<uint32_t>((b + 1) * kBlock, from.triangles.size());
-          for (uint32_t i = b * kBlock; i < end; ++i) heap_[i] = root_item(from, at, seeds, i);
+          for (uint32_t i = b * kBlock; i < end; ++i) heap_[i] = root_item(from, at, start, i);
         }
       },
       tbb::simple_partitioner());
   size_t kept = 0;
+  root_upper_.assign(from.triangles.size(), 0);
   for (const Item& item : heap_) {
     if (item.upper <= lower_)
-      settled_ = std::max(settled_, item.upper);
+      settled_ = std::max(settled_, item.upper), root_upper_[item.root] = item.upper;
     else
       heap_[kept++] = item;
   }
@@ -106,9 +108,10 @@ void Direction::bound_roots(const Mesh& from, const std::vector<Nearest>& at, st
   std::make_heap(heap_.begin(), heap_.end(), lower_priority);
 }
 
-Direction::Item Direction::root_item(const Mesh& from, const std::vector<Nearest>& at, std::span<const double> seeds,
+Direction::Item Direction::root_item(const Mesh& from, const std::vector<Nearest>& at, const Start& start,
                                      uint32_t i) const {
   const Tri& t = from.triangles[i];
+  const std::span<const double> seeds = start.seeds;
   Item item{.upper = 0,
             .slack = 0,
             .corners = {from.positions[t[0]], from.positions[t[1]], from.positions[t[2]]},
@@ -176,6 +179,7 @@ void Direction::bound_item(Item& item, std::span<const uint32_t> extra) const {
 void Direction::push(Item item) {
   if (item.upper <= lower_) {
     settled_ = std::max(settled_, item.upper);
+    root_upper_[item.root] = std::max(root_upper_[item.root], item.upper);
     return;
   }
   heap_.push_back(item);
@@ -183,6 +187,12 @@ void Direction::push(Item item) {
 }
 
 double Direction::upper() const { return std::max({lower_, kept_, settled_, top()}); }
+
+std::vector<double> Direction::root_uppers() const {
+  std::vector<double> u = root_upper_;
+  for (const Item& item : heap_) u[item.root] = std::max(u[item.root], item.upper);
+  return u;
+}
 
 // Children: (a, ab, ca), (ab, b, bc), (ca, bc, c) at the corners and (ab, bc, ca) in the middle,
 // ab, bc, ca the edges' midpoints.
@@ -241,6 +251,7 @@ bool Direction::try_cover(Item& item, double threshold) {
 void Direction::split(const Item& p) {
   if (p.depth >= kMaxDepth) {
     kept_ = std::max(kept_, p.upper);
+    root_upper_[p.root] = std::max(root_upper_[p.root], p.upper);
     return;
   }
   ++splits_;

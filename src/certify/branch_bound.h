@@ -32,11 +32,21 @@ inline constexpr int kMaxDepth = 40;
 
 class Direction {
  public:
-  // `seeds`: empty, or per triangle of `from` an upper bound already proven for its points'
-  // distance to `to` (the mapping's box bounds for an LOD against its input). Once L exceeds
-  // `give_up` the construction stops: only lower() is then meaningful (h > give_up is proven).
-  Direction(const Mesh& from, const TriangleTree& to, double midpoint_slack, std::span<const double> seeds = {},
-            double give_up = HUGE_VAL);
+  // The point whose distance gave L: within `slack` of triangle `triangle` of `from`, at least
+  // L + slack from `to` (set once L > 0).
+  struct Witness {
+    Vec3 point;
+    double slack = 0;
+    uint32_t triangle = 0;
+  };
+  struct Start {
+    // Empty, or per triangle of `from` an upper bound already proven for its points' distance to
+    // `to` (the mapping's box bounds for an LOD against its input).
+    std::span<const double> seeds = {};
+    // Once L exceeds it the construction stops: only lower() is then meaningful (h > give_up).
+    double give_up = HUGE_VAL;
+  };
+  Direction(const Mesh& from, const TriangleTree& to, double midpoint_slack, const Start& start);
 
   double lower() const { return lower_; }
   // The largest U still in the queue (−∞ when empty).
@@ -50,14 +60,10 @@ class Direction {
   uint64_t splits() const { return splits_; }
   uint64_t queries() const { return queries_; }
   uint64_t covers() const { return covers_; }
-  // The point whose distance gave L: within `slack` of triangle `triangle` of `from`, at least
-  // L + slack from `to` (set once L > 0).
-  struct Witness {
-    Vec3 point;
-    double slack = 0;
-    uint32_t triangle = 0;
-  };
   const Witness& witness() const { return witness_; }
+  // Per triangle of `from`: the largest U of its pieces as things stand, a proven upper bound of
+  // the distance from its points to `to` (only once the constructor has run to the end).
+  std::vector<double> root_uppers() const;
 
  private:
   struct Item {
@@ -74,9 +80,9 @@ class Direction {
     uint32_t root = 0;     // the triangle of `from` it is part of
   };
   static bool lower_priority(const Item& a, const Item& b) { return a.upper < b.upper; }
-  bool query_corners(const Mesh& from, std::vector<Nearest>& at, double give_up);
-  void bound_roots(const Mesh& from, const std::vector<Nearest>& at, std::span<const double> seeds);
-  Item root_item(const Mesh& from, const std::vector<Nearest>& at, std::span<const double> seeds, uint32_t i) const;
+  bool query_corners(const Mesh& from, std::vector<Nearest>& at, const Start& start);
+  void bound_roots(const Mesh& from, const std::vector<Nearest>& at, const Start& start);
+  Item root_item(const Mesh& from, const std::vector<Nearest>& at, const Start& start, uint32_t i) const;
   void bound_item(Item& item, std::span<const uint32_t> extra) const;
   void push(Item item);
   void split(const Item& p);
@@ -91,6 +97,7 @@ class Direction {
   double kept_ = 0;     // largest U of the triangles kept for good at kMaxDepth
   double settled_ = 0;  // largest U of the triangles settled below L (push)
   std::vector<Item> heap_;
+  std::vector<double> root_upper_;  // per triangle of `from`: the largest U of its pieces out of the heap
   uint64_t splits_ = 0, queries_ = 0, covers_ = 0;
   Witness witness_;
 };

@@ -4,15 +4,19 @@
 #include "boundlod/certify.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
+#include <unordered_map>
 #include <vector>
 
 #include "certify/branch_bound.h"
+#include "certify/memory.h"
 #include "certify/triangle_tree.h"
 
 namespace boundlod {
@@ -132,81 +136,21 @@ CertifiedDistance result_of(const certify::Direction& ab, const certify::Directi
   return r;
 }
 
-// Points found farther than a limit from an earlier a (what made those runs give up), kept by a
-// CertifyTarget for the next a: a point of b (b never changes), or a point of a triangle of that
-// a, which still counts when the next a has a triangle with the same corners. Checking a few
-// costs a few queries; the bisection's failing probes are mostly failed again by one of them.
-struct Witness {
-  bool on_b = false;
-  certify::Corners triangle;  // on a: the triangle of a it lies on (within slack)
-  Vec3 point;
-  double slack = 0;
-};
-struct WitnessCache {
-  std::mutex mutex;
-  std::vector<Witness> witnesses;  // newest first
-};
-constexpr size_t kMaxWitnesses = 8;
-
-bool same_corners(const certify::Corners& x, const certify::Corners& y) {
-  for (const Vec3& p : x)
-    if (std::none_of(y.begin(), y.end(), [&](const Vec3& q) { return q.x == p.x && q.y == p.y && q.z == p.z; }))
-      return false;
-  for (const Vec3& q : y)
-    if (std::none_of(x.begin(), x.end(), [&](const Vec3& p) { return q.x == p.x && q.y == p.y && q.z == p.z; }))
-      return false;
-  return true;
-}
-
-bool has_triangle(const certify::TriangleTree& tree, const certify::Corners& t, std::vector<uint32_t>& scratch) {
-  Vec3 lo = t[0], hi = t[0];
-  for (const Vec3& p : t)
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  scratch.clear();
-  tree.collect(lo, hi, scratch);
-  return std::any_of(scratch.begin(), scratch.end(), [&](uint32_t c) { return same_corners(tree.corners(c), t); });
-}
-
-// The largest proven lower bound of H from the cached witnesses that still lie on their side
-// (0 when none does).
-double witnessed_lower(const WitnessCache& cache, const certify::TriangleTree& tree_a,
-                       const certify::TriangleTree& tree_b) {
-  double lower = 0;
-  std::vector<uint32_t> scratch;
-  for (const Witness& w : cache.witnesses) {
-    if (!w.on_b && !has_triangle(tree_a, w.triangle, scratch)) continue;
-    const certify::TriangleTree& other = w.on_b ? tree_a : tree_b;
-    lower = std::max(lower, other.nearest(w.point, 0).lower - w.slack);
-  }
-  return lower;
-}
-
-void remember(WitnessCache& cache, Witness w) {
-  cache.witnesses.insert(cache.witnesses.begin(), w);
-  if (cache.witnesses.size() > kMaxWitnesses) cache.witnesses.pop_back();
-}
-
-// What made a run give up: the point of the direction (a → b, or b → a: on_b) whose lower bound
-// exceeded give_up_above.
-struct GaveUp {
-  bool on_b = false;
-  certify::Direction::Witness at;
-};
-
 struct Certified {
   CertifiedDistance distance;
-  std::optional<GaveUp> gave_up;
+  certify::RunRecord record;
 };
 
-std::optional<GaveUp> gave_up_at(const certify::Direction& d, bool on_b, double give_up) {
-  if (!(d.lower() > give_up) || !(d.lower() > 0)) return std::nullopt;  // L > 0: its witness is set
-  return GaveUp{.on_b = on_b, .at = d.witness()};
+// The point of d's L when it exceeds give_up (L > 0: its witness is set).
+std::optional<certify::Direction::Witness> gave_up_at(const certify::Direction& d, double give_up) {
+  if (!(d.lower() > give_up) || !(d.lower() > 0)) return std::nullopt;
+  return d.witness();
 }
 
 // b's tree given (built for Setup s); a's (when both directions are wanted) given or built here.
 Certified certify_directions(const Mesh& a, const certify::TriangleTree& tree_b, const certify::TriangleTree* tree_a,
                              const Mesh& b, const Setup& s, const CertifyOptions& o, bool both) {
-  certify::Direction ab(a, tree_b, s.midpoint_slack, o.a_bounds, o.give_up_above);
+  certify::Direction ab(a, tree_b, s.midpoint_slack, {.seeds = o.a_bounds, .give_up = o.give_up_above});
   if (ab.lower() > o.give_up_above) {
     // Decided while its corners were queried: the intervals are not (upper stays +∞).
     CertifiedDistance r;
@@ -214,14 +158,16 @@ Certified certify_directions(const Mesh& a, const certify::TriangleTree& tree_b,
     r.upper = r.a_to_b_upper = HUGE_VAL;
     r.queries = ab.queries();
     r.exceeded = true;
-    return {r, gave_up_at(ab, false, o.give_up_above)};
+    Certified c{r, {}};
+    c.record.gave_up = gave_up_at(ab, o.give_up_above);
+    return c;
   }
   std::optional<certify::TriangleTree> built_a;
   std::optional<certify::Direction> ba;
   std::vector<certify::Direction*> dirs{&ab};
   if (both) {
     if (!tree_a) tree_a = &built_a.emplace(a, s.abs_error);
-    ba.emplace(b, *tree_a, s.midpoint_slack, std::span<const double>{}, o.give_up_above);
+    ba.emplace(b, *tree_a, s.midpoint_slack, certify::Direction::Start{.seeds = {}, .give_up = o.give_up_above});
     dirs.push_back(&*ba);
   }
   if (ba && ba->lower() > o.give_up_above) {
@@ -230,13 +176,19 @@ Certified certify_directions(const Mesh& a, const certify::TriangleTree& tree_b,
     r.b_to_a_upper = r.upper = HUGE_VAL;
     r.lower = std::max(r.lower, ba->lower());
     r.queries += ba->queries();
-    return {r, gave_up_at(*ba, true, o.give_up_above)};
+    Certified c{r, {}};
+    c.record.gave_up = gave_up_at(*ba, o.give_up_above);
+    c.record.gave_up_on_b = true;
+    c.record.a_uppers = ab.root_uppers();
+    return c;
   }
   const CertifiedDistance r = result_of(ab, ba ? &*ba : nullptr, run_value(dirs, o, s));
-  std::optional<GaveUp> why;
-  if (r.exceeded) why = gave_up_at(ab, false, o.give_up_above);
-  if (r.exceeded && !why && ba) why = gave_up_at(*ba, true, o.give_up_above);
-  return {r, why};
+  Certified c{r, {}};
+  c.record.a_uppers = ab.root_uppers();
+  if (r.exceeded) c.record.gave_up = gave_up_at(ab, o.give_up_above);
+  if (r.exceeded && !c.record.gave_up && ba)
+    c.record.gave_up = gave_up_at(*ba, o.give_up_above), c.record.gave_up_on_b = true;
+  return c;
 }
 
 CertifiedDistance certify_meshes(const Mesh& a, const Mesh& b, const CertifyOptions& o, bool both) {
@@ -284,13 +236,15 @@ struct CertifyTarget::Data {
   const Mesh& mesh;
   double capacity;
   certify::TriangleTree tree;
-  mutable WitnessCache witnesses{};
+  mutable certify::TargetMemory memory;
 };
 
 CertifyTarget::CertifyTarget(const Mesh& b) {
   const double capacity = 2 * certify::max_abs_coordinate(b, b);
-  data_.reset(
-      new Data{.mesh = b, .capacity = capacity, .tree = certify::TriangleTree(b, setup_at(capacity).abs_error)});
+  data_.reset(new Data{.mesh = b,
+                       .capacity = capacity,
+                       .tree = certify::TriangleTree(b, setup_at(capacity).abs_error),
+                       .memory = certify::TargetMemory(b)});
 }
 CertifyTarget::~CertifyTarget() = default;
 const Mesh& CertifyTarget::mesh() const { return data_->mesh; }
@@ -300,8 +254,7 @@ bool certify_within(const Mesh& a, const CertifyTarget& b, double limit, const C
   return decided_within(certify_hausdorff(a, b, deciding(limit, options)), limit);
 }
 
-// With a finite give_up_above the cached witnesses are tried first, and the point that makes
-// this run give up is cached for the next.
+// What earlier runs against b found (certify/memory.h) is tried first, and this run's is kept.
 CertifiedDistance certify_hausdorff(const Mesh& a, const CertifyTarget& b, const CertifyOptions& options) {
   const CertifyTarget::Data& d = *b.data_;
   if (a.triangles.empty() || d.mesh.triangles.empty() || certify::max_abs_coordinate(a, a) > d.capacity)
@@ -309,13 +262,9 @@ CertifiedDistance certify_hausdorff(const Mesh& a, const CertifyTarget& b, const
   if (!options.a_bounds.empty() && options.a_bounds.size() != a.triangles.size())
     throw std::invalid_argument("certify: a_bounds must have one entry per triangle of a");
   const Setup s = setup_at(d.capacity);
-  if (!std::isfinite(options.give_up_above))
-    return certify_directions(a, d.tree, nullptr, d.mesh, s, options, true).distance;
   const certify::TriangleTree tree_a(a, s.abs_error);
-  WitnessCache& cache = d.witnesses;
-  {
-    const std::lock_guard<std::mutex> lock(cache.mutex);
-    const double lower = witnessed_lower(cache, tree_a, d.tree);
+  if (std::isfinite(options.give_up_above)) {
+    const double lower = d.memory.witnessed_lower(tree_a, d.tree);
     if (lower > options.give_up_above) {
       CertifiedDistance r;
       r.lower = lower;
@@ -324,16 +273,11 @@ CertifiedDistance certify_hausdorff(const Mesh& a, const CertifyTarget& b, const
       return r;
     }
   }
-  const Certified c = certify_directions(a, d.tree, &tree_a, d.mesh, s, options, true);
-  if (c.gave_up) {
-    const Mesh& from = c.gave_up->on_b ? d.mesh : a;
-    const Tri& t = from.triangles[c.gave_up->at.triangle];
-    const std::lock_guard<std::mutex> lock(cache.mutex);
-    remember(cache, {.on_b = c.gave_up->on_b,
-                     .triangle = {from.positions[t[0]], from.positions[t[1]], from.positions[t[2]]},
-                     .point = c.gave_up->at.point,
-                     .slack = c.gave_up->at.slack});
-  }
+  const std::vector<double> seeds = d.memory.seeds(a, options.a_bounds);
+  CertifyOptions seeded = options;
+  seeded.a_bounds = seeds;
+  const Certified c = certify_directions(a, d.tree, &tree_a, d.mesh, s, seeded, true);
+  d.memory.remember(a, c.record);
   return c.distance;
 }
 

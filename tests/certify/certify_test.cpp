@@ -298,5 +298,46 @@ TEST(Certify, TargetWitnessesDecideAgainOnlyWhereTheyStillLie) {
   EXPECT_LE(covered.upper, 0.05);
 }
 
+// A CertifyTarget also remembers the bounds proven per triangle of a, by its corners: the same
+// triangle of a later a starts from its bound, wherever it is listed. b: a 16 × 16 grid of
+// [0, 1]² with a hole (cells around (0.75, 0.5) left out); a: the square in four triangles, in
+// b's plane, so b → a is 0 and h(a → b) is reached inside the right half's triangles, over the
+// hole (never at a corner: every corner lies on b). The left half's triangles are at 0.
+TEST(Certify, TargetProvenBoundsCountOnlyForTheSameCorners) {
+  Mesh b = flat_grid(16, 0);
+  std::erase_if(b.triangles, [&](const Tri& t) {
+    const Vec3 c = (1.0 / 3) * (b.positions[t[0]] + b.positions[t[1]] + b.positions[t[2]]);
+    return std::fabs(c.x - 0.75) < 0.15 && std::fabs(c.y - 0.5) < 0.15;
+  });
+  Mesh a;
+  a.positions = {{0, 0, 0}, {0.5, 0, 0}, {0.5, 1, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}};
+  const std::vector<Tri> left{{0, 1, 2}, {0, 2, 3}}, right{{1, 4, 5}, {1, 5, 2}};
+  a.triangles = {left[0], left[1], right[0], right[1]};
+  Mesh swapped = a;  // the right half's triangles at the left half's indices
+  swapped.triangles = {right[0], right[1], left[0], left[1]};
+  const Brute brute = brute_one_sided(a, b);
+  EXPECT_GT(brute.value, 0.1);
+  const CertifyOptions o{.tolerance = 1e-4};
+  const CertifiedDistance plain = certify_hausdorff(swapped, b, o);
+  expect_brackets(brute, plain.lower, plain.upper, 1e-4, "without a target");
+  EXPECT_GT(plain.splits, 0u);
+
+  const CertifyTarget target(b);
+  const CertifiedDistance first = certify_hausdorff(a, target, o);
+  expect_brackets(brute, first.lower, first.upper, 1e-4, "first");
+  // The same triangles listed otherwise: their bounds follow their corners, not their indices
+  // (by index, the right half would start from the left half's 0), and save the work.
+  const CertifiedDistance second = certify_hausdorff(swapped, target, o);
+  expect_brackets(brute, second.lower, second.upper, 1e-4, "the same triangles, swapped");
+  EXPECT_LT(second.splits, plain.splits);
+  // A triangle moved: its corners differ, nothing it had proven counts.
+  Mesh moved = swapped;
+  moved.positions[5].z = 0.3;  // lifts a corner of both right-half triangles
+  const Brute brute_moved = brute_one_sided(moved, b);
+  const CertifiedDistance third = certify_hausdorff(moved, target, o);
+  EXPECT_GE(third.upper, brute_moved.value);
+  EXPECT_GE(third.upper, certify_hausdorff(moved, b, o).lower);
+}
+
 }  // namespace
 }  // namespace boundlod
