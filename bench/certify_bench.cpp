@@ -4,6 +4,7 @@
 //   boundlod_bench_certify [speed|triangles|all] [models for triangles: stanford-bunny,fandisk,rocker-arm,cow,torus]
 #include <fmt/core.h>
 
+#include <oneapi/tbb/global_control.h>
 #include <time.h>
 
 #include <chrono>
@@ -82,6 +83,8 @@ double cgal_upper(const CgalMesh& a, const CgalMesh& b, double error) {
 #endif
 
 void speed(const Mesh& input) {
+  // One core, as the goal is stated (the certifier's fixed cost runs in parallel blocks otherwise).
+  const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   const auto n = static_cast<uint32_t>(input.triangles.size());
   const SimplifyResult r = simplify(input, {.target_triangles = n / 200, .certify = false});
   fmt::print("certify speed, bunny {} triangles (both directions, 1 % tolerance, one core)\n", n);
@@ -120,16 +123,28 @@ void speed(const Mesh& input) {
   }
 }
 
+// Wall time of the whole call (least of BOUNDLOD_BENCH_REPEAT), all threads as the CLI runs it:
+// the simplifier's evaluations and the certifier's fixed cost both use them.
+template <typename F>
+double least_wall(F&& run) {
+  const char* env = std::getenv("BOUNDLOD_BENCH_REPEAT");
+  const int repeat = env ? std::max(1, std::atoi(env)) : 1;
+  double best = HUGE_VAL;
+  for (int i = 0; i < repeat; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    run();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
 void triangles(const std::string& name, const Mesh& input) {
   const double diag = bbox_diagonal(input);
   for (double pct : {0.1, 0.5, 2.0}) {
     const double e = pct / 100 * diag;
-    auto t0 = CpuClock::now();
-    const SimplifyResult off = simplify(input, {.max_error = e, .certify = false});
-    const double t_off = seconds_since(t0);
-    t0 = CpuClock::now();
-    const SimplifyResult on = simplify(input, {.max_error = e, .certify = true});
-    const double t_on = seconds_since(t0);
+    SimplifyResult off, on;
+    const double t_off = least_wall([&] { off = simplify(input, {.max_error = e, .certify = false}); });
+    const double t_on = least_wall([&] { on = simplify(input, {.max_error = e, .certify = true}); });
     fmt::print(
         "  {:<12} E {:>4}%  triangles {:>6} -> {:>6}  bound {:.4g} -> {:.4g}  time {:.2f} s -> {:.2f} s ({:.2f}x)\n",
         name, pct, off.triangles, on.triangles, off.bound, on.bound, t_off, t_on, t_on / t_off);
@@ -145,7 +160,7 @@ int main(int argc, char** argv) {
   auto load = [](const std::string& file) { return merge_parts(read_scene((bench::models_dir() / file).string())); };
   if (what == "speed" || what == "all") bench::speed(load("stanford-bunny.obj"));
   if (what == "triangles" || what == "all") {
-    fmt::print("simplify(max_error = E) without -> with certification\n");
+    fmt::print("simplify(max_error = E) without -> with certification (wall time, all threads)\n");
     const std::string models = argc > 2 ? argv[2] : "stanford-bunny,fandisk,rocker-arm,cow,torus";
     for (const std::string& m : bench::split_list(models))
       if (m == "torus")
