@@ -39,7 +39,7 @@ void run(const PmArgs& args) {
   file.parts.resize(scene.parts.size());
   Progress bar("pm: simplify", scene.parts.size(), args.quiet ? Verbosity::Quiet : Verbosity::Normal);
   tbb::parallel_for(size_t{0}, scene.parts.size(), [&](size_t i) {
-    const Part& part = scene.parts[i];
+    Part& part = scene.parts[i];
     PmPart& out = file.parts[i];
     out.name = part.name;
     out.material = part.material;
@@ -52,9 +52,10 @@ void run(const PmArgs& args) {
       SimplifyOptions so{.target_triangles = args.triangles, .max_error = args.error, .certify = false};
       so.keep_components = args.keep_components;
       so.order = order_named(args.order);
-      Mesh mesh = part.mesh;
-      keep_all_attributes(mesh, so);  // §6: the file stores them (docs/blpm.md, version 2)
-      out.pm = simplify(mesh, so).pm;
+      // §6: the file stores them (docs/blpm.md, version 2). In place, not on a copy (docs/memory.md):
+      // only the normals change, and part_removal_order below reads positions and triangles.
+      keep_all_attributes(part.mesh, so);
+      out.pm = simplify(part.mesh, so).pm;
     }
     bar.advance(1, part.name);
   });

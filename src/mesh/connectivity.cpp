@@ -3,12 +3,9 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 
 namespace boundlod::detail {
 namespace {
-
-uint64_t edge_key(uint32_t a, uint32_t b) { return (static_cast<uint64_t>(a) << 32) | b; }
 
 // Rotates cw from an outgoing half-edge of v until the border (or the start) so that vertex_he[v]
 // is the outgoing border half-edge when v is on a border.
@@ -19,6 +16,50 @@ uint32_t rewind_to_border(const Connectivity& c, uint32_t h) {
     if (h == start) return start;
   }
   return h;
+}
+
+// The half-edges grouped by origin vertex (counting sort: a group lists its half-edges by
+// increasing id), then each group sorted by target: a directed edge is a binary search, and a
+// repeated one is two neighbours. 4 bytes per half-edge and per vertex; the hash map of directed
+// edges this replaces took about 50 bytes per half-edge, the peak of a simplification's setup
+// (docs/memory.md).
+struct OutgoingTable {
+  std::vector<uint32_t> start;  // group v is he[start[v], start[v + 1])
+  std::vector<uint32_t> he;
+};
+
+// Over the half-edges [0, count), whose origins are known to be in range.
+OutgoingTable outgoing_table(const Connectivity& c, size_t count, size_t num_vertices) {
+  OutgoingTable t;
+  t.start.assign(num_vertices + 1, 0);
+  for (size_t h = 0; h < count; ++h) ++t.start[c.he_vertex[h] + 1];
+  for (size_t v = 0; v < num_vertices; ++v) t.start[v + 1] += t.start[v];
+  t.he.resize(count);
+  std::vector<uint32_t> fill(t.start.begin(), t.start.end() - 1);
+  for (size_t h = 0; h < count; ++h) t.he[fill[c.he_vertex[h]]++] = static_cast<uint32_t>(h);
+  return t;
+}
+
+// The first half-edge (by id) whose directed edge an earlier one already has, or kNone; then
+// sorts every group by (target, id).
+uint32_t sort_and_find_repeat(const std::vector<Tri>& triangles, OutgoingTable& t) {
+  auto target = [&](uint32_t h) { return triangles[h / 3][(h % 3 + 1) % 3]; };
+  uint32_t first = kNone;
+  for (size_t v = 0; v + 1 < t.start.size(); ++v) {
+    auto b = t.he.begin() + t.start[v], e = t.he.begin() + t.start[v + 1];
+    std::sort(b, e, [&](uint32_t x, uint32_t y) { return target(x) != target(y) ? target(x) < target(y) : x < y; });
+    for (auto it = b; it != e && it + 1 != e; ++it)
+      if (target(*it) == target(*(it + 1))) first = std::min(first, *(it + 1));
+  }
+  return first;
+}
+
+// The half-edge from a to b in the sorted table, or kNone.
+uint32_t find_directed(const OutgoingTable& t, const std::vector<Tri>& triangles, uint32_t a, uint32_t b) {
+  auto target = [&](uint32_t h) { return triangles[h / 3][(h % 3 + 1) % 3]; };
+  auto b0 = t.he.begin() + t.start[a], e0 = t.he.begin() + t.start[a + 1];
+  auto it = std::lower_bound(b0, e0, b, [&](uint32_t h, uint32_t v) { return target(h) < v; });
+  return it != e0 && target(*it) == b ? *it : kNone;
 }
 
 }  // namespace
@@ -32,35 +73,48 @@ Connectivity build_connectivity(const std::vector<Tri>& triangles, size_t num_ve
   c.tri_alive.assign(triangles.size(), 1);
   c.alive_triangles = static_cast<uint32_t>(triangles.size());
 
-  std::unordered_map<uint64_t, uint32_t> directed;
-  directed.reserve(nh);
-  for (size_t t = 0; t < triangles.size(); ++t) {
+  // The checks in the order of a scan of the triangles (degenerate, then per corner: index range,
+  // repeated directed edge): the first bad degenerate or out-of-range corner ends the scan, and a
+  // repeated edge before it is reported instead.
+  std::string bad;
+  size_t scanned = nh;  // half-edges before the first bad corner
+  for (size_t t = 0; t < triangles.size() && bad.empty(); ++t) {
     const Tri& tri = triangles[t];
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
-      throw std::invalid_argument("triangle " + std::to_string(t) + " repeats a vertex");
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
+      bad = "triangle " + std::to_string(t) + " repeats a vertex";
+      scanned = 3 * t;
+      break;
+    }
     for (int k = 0; k < 3; ++k) {
-      if (tri[k] >= num_vertices) throw std::invalid_argument("triangle " + std::to_string(t) + " index out of range");
-      auto h = static_cast<uint32_t>(3 * t + k);
-      c.he_vertex[h] = tri[k];
-      if (!directed.emplace(edge_key(tri[k], tri[(k + 1) % 3]), h).second)
-        throw std::invalid_argument("edge " + std::to_string(tri[k]) + "-" + std::to_string(tri[(k + 1) % 3]) +
-                                    " is non-manifold or inconsistently oriented (triangle " + std::to_string(t) + ")");
+      if (tri[k] >= num_vertices) {
+        bad = "triangle " + std::to_string(t) + " index out of range";
+        scanned = 3 * t + k;
+        break;
+      }
+      c.he_vertex[3 * t + k] = tri[k];
     }
   }
-  for (uint32_t h = 0; h < nh; ++h) {
-    auto it = directed.find(edge_key(c.target(h), c.origin(h)));
-    if (it != directed.end()) c.twin[h] = it->second;
+  OutgoingTable table = outgoing_table(c, scanned, num_vertices);
+  const uint32_t repeat = sort_and_find_repeat(triangles, table);
+  if (repeat != kNone) {
+    const Tri& tri = triangles[repeat / 3];
+    const uint32_t k = repeat % 3;
+    throw std::invalid_argument("edge " + std::to_string(tri[k]) + "-" + std::to_string(tri[(k + 1) % 3]) +
+                                " is non-manifold or inconsistently oriented (triangle " + std::to_string(repeat / 3) +
+                                ")");
   }
+  if (!bad.empty()) throw std::invalid_argument(bad);
+  for (uint32_t h = 0; h < nh; ++h) c.twin[h] = find_directed(table, triangles, c.target(h), c.origin(h));
   for (uint32_t h = 0; h < nh; ++h)
     if (c.vertex_he[c.origin(h)] == kNone || c.twin[h] == kNone) c.vertex_he[c.origin(h)] = h;
   // A vertex is manifold iff the walk from its vertex_he visits all its outgoing half-edges.
-  std::vector<uint32_t> seen(num_vertices, 0), ring;
-  for (uint32_t h = 0; h < nh; ++h) ++seen[c.origin(h)];
+  std::vector<uint32_t> ring;
   for (uint32_t v = 0; v < num_vertices; ++v) {
     if (c.vertex_he[v] == kNone) continue;
     outgoing_halfedges(c, v, ring);
-    if (ring.size() != seen[v])
-      throw std::invalid_argument("vertex " + std::to_string(v) + " is non-manifold (" + std::to_string(seen[v]) +
+    const uint32_t seen = table.start[v + 1] - table.start[v];
+    if (ring.size() != seen)
+      throw std::invalid_argument("vertex " + std::to_string(v) + " is non-manifold (" + std::to_string(seen) +
                                   " triangles in more than one fan)");
   }
   return c;

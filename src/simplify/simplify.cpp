@@ -68,11 +68,8 @@ class Simplifier {
         positions_(mesh.positions),
         conn_(build_connectivity(mesh.triangles, mesh.positions.size())),
         boxes_(mesh.triangles.size()),
-        version_(conn_.twin.size(), 0),
-        dirty_(conn_.twin.size(), 0),
-        cost_(conn_.twin.size(), std::numeric_limits<double>::infinity()),
+        flags_(conn_.twin.size(), 0),
         queue_(conn_.twin.size()),
-        touched_(conn_.twin.size(), 0),
         attrs_(mesh, conn_, options.user) {
     // The queue is ordered by the bound at the paper's height (§5.2), which is cheap, computed
     // without the rounding intervals' second ends: nearly the same bound (see
@@ -88,10 +85,12 @@ class Simplifier {
     texture_limit_ = options.user.max_texture_error;
     if (options.uv_rounding > 0 && std::isfinite(texture_limit_))
       texture_limit_ -= attrs_.lipschitz() * options.uv_rounding;
-    if (!options.user.keep_components && component_count(component) > 1)
+    const uint32_t components = component_count(component);
+    // Every step removes a triangle, a collapse a vertex, a removal a component.
+    max_steps_ = std::min(mesh.triangles.size(), mesh.positions.size() + components);
+    if (!options.user.keep_components && components > 1)
       removals_ = std::make_unique<ComponentRemovals>(mesh.positions, mesh.triangles, std::move(component));
     if (cheap_) quadrics_ = vertex_quadrics(conn_, positions_);
-    if (options_.order == Order::Estimate) exact_key_.assign(conn_.twin.size(), 0);
     if (options_.order == Order::Estimate) diagonal_ = bbox_diagonal(mesh);
   }
 
@@ -113,9 +112,12 @@ class Simplifier {
   double estimated_bound(uint32_t h, Vec3 p);
   void push_cheap(uint32_t h);
   bool later_than_next(double bound);
-  bool current(const QueueEntry& e) const {
-    return conn_.tri_alive[tri_of(e.h)] && canonical(e.h) == e.h && e.version == version_[e.h];
-  }
+  // A queued entry is its edge's latest (simplify/edge_queue.h), so it is current unless the
+  // edge is gone or another half-edge now stands for it.
+  bool current(const QueueEntry& e) const { return conn_.tri_alive[tri_of(e.h)] && canonical(e.h) == e.h; }
+  bool flag(uint32_t h, uint8_t f) const { return (flags_[h] & f) != 0; }
+  void set_flag(uint32_t h, uint8_t f, bool on) { flags_[h] = static_cast<uint8_t>(on ? flags_[h] | f : flags_[h] & ~f); }
+  void unique_affected();
   double cost_of(const MeshView& v, uint32_t h, EvalScratch& scratch) const;
   void costs_of(const std::vector<uint32_t>& edges);
   void evaluate_and_push(uint32_t h);
@@ -137,7 +139,6 @@ class Simplifier {
   std::vector<Quadric> quadrics_;   // per vertex, with cheap_: its quadric (summed on collapse)
   std::vector<uint32_t> key_ring_;  // estimated_bound's
   double diagonal_ = 0;             // of the input, with Order::Estimate (kLateSlackOfDiagonal)
-  std::vector<uint8_t> exact_key_;  // per half-edge, with Order::Estimate: its key is its proven bound
   bool limited_ = false;            // with cheap_: an edge was skipped because its bound exceeded max_error
   std::vector<uint8_t> locked_;
   CollapseOptions eval_options_, final_options_;
@@ -148,13 +149,15 @@ class Simplifier {
   std::vector<Vec3> positions_;
   Connectivity conn_;
   std::vector<Box> boxes_;
-  std::vector<uint32_t> version_;  // per half-edge: bumps whenever its queue entry goes stale
-  std::vector<uint8_t> dirty_;     // lazy strategy: needs re-evaluation before use
-  std::vector<double> cost_;       // last evaluated bound per half-edge (infinity: not collapsible)
-  EdgeQueue queue_;                // one entry per edge: its latest (simplify/edge_queue.h)
+  // Per half-edge, one byte of flags (docs/memory.md): kDirty (lazy strategy: needs
+  // re-evaluation before use), kExactKey (Order::Estimate: its key is its proven bound), kSeen
+  // (collapse: already in affected_; cleared again before the collapse returns).
+  static constexpr uint8_t kDirty = 1, kExactKey = 2, kSeen = 4;
+  std::vector<uint8_t> flags_;
+  // One entry per edge: its latest, with the last evaluated bound per half-edge (queue_.cost,
+  // infinity: not collapsible) (simplify/edge_queue.h).
+  EdgeQueue queue_;
   std::vector<uint32_t> affected_, ring_;
-  std::vector<uint32_t> touched_;  // per half-edge: the stamp_ of the last collapse that affected it
-  uint32_t stamp_ = 0;
   std::vector<QueueEntry> ahead_;      // reevaluate_ahead: dirty entries taken off the queue
   std::vector<uint32_t> ahead_edges_;  // their half-edges
   std::vector<double> batch_cost_;     // costs_of: the costs of the edges given
@@ -169,6 +172,7 @@ class Simplifier {
   std::unique_ptr<ComponentRemovals> removals_;
   double removed_bound_ = 0;
   double total_bound_ = 0;  // the running maximum of mapping bound + D, as recorded
+  size_t max_steps_ = 0;     // at most this many records (run reserves them)
 };
 
 // Every edge once, before the first collapse: independent evaluations of one unchanging mesh, so
@@ -187,14 +191,13 @@ void Simplifier::evaluate_all() {
     for (uint32_t h = r.begin(); h < r.end(); ++h) {
       // TBB hands out chunks far larger than the grain size: look every 64 edges.
       if (h % 64 == 0 && cancelled()) return;  // the run is thrown away below
-      if (canonical(h) == h) cost_[h] = cost_of(v, h, scratch);
+      if (canonical(h) == h) queue_.set_cost(h, cost_of(v, h, scratch));  // distinct h: no race
     }
   });
   for (uint32_t h = 0; h < n; ++h) {
     if (canonical(h) != h) continue;
-    ++version_[h];
     ++evaluations_;
-    queue_.push({cost_[h], h, version_[h]});
+    queue_.push({queue_.cost(h), h});
   }
 }
 
@@ -228,11 +231,8 @@ double Simplifier::estimated_bound(uint32_t h, Vec3 p) {
 
 // With cheap_: h gets its key now (no dirty marks, the key costs less than a check).
 void Simplifier::push_cheap(uint32_t h) {
-  ++version_[h];
-  if (!exact_key_.empty()) exact_key_[h] = 0;
-  dirty_[h] = 0;
-  cost_[h] = cheap_key(h);
-  queue_.push({cost_[h], h, version_[h]});
+  set_flag(h, kDirty | kExactKey, false);
+  queue_.push({cheap_key(h), h});
 }
 
 // The queue key of h: its bound, or infinity when it cannot be collapsed now.
@@ -259,11 +259,9 @@ void Simplifier::evaluate_and_push(uint32_t h) { push_evaluated(h, cost_of(view(
 // Edges that cannot be collapsed now stay in the queue at infinite cost: if a later collapse
 // nearby marks them dirty, they are looked at again once everything finite has gone.
 void Simplifier::push_evaluated(uint32_t h, double cost) {
-  ++version_[h];
-  dirty_[h] = 0;
+  set_flag(h, kDirty, false);
   ++evaluations_;
-  cost_[h] = cost;
-  queue_.push({cost, h, version_[h]});
+  queue_.push({cost, h});
 }
 
 // Several threads, and `first` (just popped) is dirty: the dirty entries right behind it are
@@ -283,18 +281,18 @@ void Simplifier::reevaluate_ahead(const QueueEntry& first) {
       queue_.pop();  // stale: the loop would drop it too
       continue;
     }
-    if (!dirty_[next.h]) break;
+    if (!flag(next.h, kDirty)) break;
     ahead_.push_back(next);
     ahead_edges_.push_back(next.h);
     queue_.pop();
   }
   costs_of(ahead_edges_);
-  QueueEntry best{std::numeric_limits<double>::infinity(), ~uint32_t{0}, 0};  // smallest taken so far
+  QueueEntry best{std::numeric_limits<double>::infinity(), ~uint32_t{0}};  // smallest taken so far
   size_t i = 0;
   for (; i < ahead_.size(); ++i) {
     if (i > 0 && !pops_before(ahead_[i], best)) break;  // `best` would pop first
     push_evaluated(ahead_[i].h, batch_cost_[i]);
-    const QueueEntry taken{batch_cost_[i], ahead_[i].h, 0};
+    const QueueEntry taken{batch_cost_[i], ahead_[i].h};
     if (i == 0 || pops_before(taken, best)) best = taken;
   }
   for (; i < ahead_.size(); ++i) queue_.push(ahead_[i]);
@@ -312,14 +310,13 @@ void Simplifier::evaluate_now(const std::vector<uint32_t>& edges) {
 void Simplifier::mark_dirty(uint32_t h) {
   // An edge that could not be collapsed has no meaningful queue position: find out now whether
   // the change made it collapsible (otherwise it would wait behind every finite entry).
-  if (cost_[h] == std::numeric_limits<double>::infinity()) {
+  if (queue_.cost(h) == std::numeric_limits<double>::infinity()) {
     immediate_.push_back(h);  // evaluated by the caller, together with the others
     return;
   }
-  if (dirty_[h]) return;
-  dirty_[h] = 1;
-  ++version_[h];
-  queue_.push({cost_[h], h, version_[h]});
+  if (flag(h, kDirty)) return;
+  set_flag(h, kDirty, true);
+  queue_.push({queue_.cost(h), h});
 }
 
 // Edges whose neighbourhood includes a triangle at v: every edge at v or at one of its neighbours.
@@ -329,6 +326,20 @@ void Simplifier::touch_around(uint32_t v) {
     affected_.push_back(canonical(g));           // v → x
     affected_.push_back(canonical(prev_he(g)));  // y → v (the only way to reach a border's last edge)
   }
+}
+
+// Each edge of affected_ once, in first-seen order (the order does not matter: the queue's order
+// is total and the evaluations all see the same mesh). A flag bit instead of a sort: no branches
+// to mispredict; one bit instead of a 32-bit stamp per half-edge (docs/memory.md).
+void Simplifier::unique_affected() {
+  size_t n = 0;
+  for (uint32_t e : affected_) {
+    affected_[n] = e;
+    n += !flag(e, kSeen);
+    flags_[e] |= kSeen;
+  }
+  affected_.resize(n);
+  for (uint32_t e : affected_) set_flag(e, kSeen, false);
 }
 
 void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) {
@@ -355,16 +366,7 @@ void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) 
   touch_around(a);
   for (uint32_t g : around) touch_around(conn_.target(g));
   if (conn_.is_border_vertex(a)) touch_around(conn_.origin(prev_he(around.back())));
-  // Each edge once, in first-seen order (the order does not matter: the queue's order is total
-  // and the evaluations all see the same mesh). Stamps instead of a sort: no branches to mispredict.
-  ++stamp_;
-  size_t n = 0;
-  for (uint32_t e : affected_) {
-    affected_[n] = e;
-    n += touched_[e] != stamp_;
-    touched_[e] = stamp_;
-  }
-  affected_.resize(n);
+  unique_affected();
   if (cheap_) {  // every key near a changed; an edge refused before is tried again (as §7.1 does)
     for (uint32_t e : affected_) push_cheap(e);
     return;
@@ -389,7 +391,7 @@ bool Simplifier::next_collapse(CollapseEvaluation& ev, QueueEntry& entry) {
     queue_.pop();
     const uint32_t h = entry.h;
     if (!current(entry)) continue;
-    if (dirty_[h]) {  // §7.1: re-evaluate, put back, pick again
+    if (flag(h, kDirty)) {  // §7.1: re-evaluate, put back, pick again
       if (concurrency_ > 1)
         reevaluate_ahead(entry);
       else
@@ -405,16 +407,13 @@ bool Simplifier::next_collapse(CollapseEvaluation& ev, QueueEntry& entry) {
     // the high ends of the crossings' rounding intervals, which the key leaves out
     // (OverlayInput::key_only). The edge is then not collapsible until a collapse nearby.
     if (!ev.ok()) {
-      cost_[h] = std::numeric_limits<double>::infinity();
-      ++version_[h];
+      queue_.set_cost(h, std::numeric_limits<double>::infinity());
       continue;
     }
-    if (options_.order == Order::Estimate && !exact_key_[h] && later_than_next(ev.bound)) {
+    if (options_.order == Order::Estimate && !flag(h, kExactKey) && later_than_next(ev.bound)) {
       // Estimated too low: back in at its proven bound, which is now its key until a change nearby.
-      ++version_[h];
-      cost_[h] = ev.bound;
-      exact_key_[h] = 1;
-      queue_.push({ev.bound, h, version_[h]});
+      set_flag(h, kExactKey, true);
+      queue_.push({ev.bound, h});
       continue;
     }
     return true;
@@ -455,6 +454,10 @@ void Simplifier::remove_component(uint32_t c, SimplifyResult& result) {
 
 SimplifyResult Simplifier::run() {
   SimplifyResult result;
+  // Reserved once (docs/memory.md): a doubling vector holds its records twice while it grows, and
+  // the pages of the reserve that no record reaches are never touched.
+  result.pm.collapses.reserve(max_steps_);
+  result.pm.triangles_after.reserve(max_steps_ + 1);
   result.pm.triangles_after.push_back(conn_.alive_triangles);
   concurrency_ = static_cast<int>(
       std::min<size_t>(tbb::this_task_arena::max_concurrency(),
@@ -496,8 +499,7 @@ SimplifyResult Simplifier::run() {
       if (cheap_) {
         // Not in bound order: this edge alone is over the limit (until a collapse nearby).
         limited_ = true;
-        cost_[top.h] = std::numeric_limits<double>::infinity();
-        ++version_[top.h];
+        queue_.set_cost(top.h, std::numeric_limits<double>::infinity());
         continue;
       }
       result.stop = StopReason::ErrorLimit;
@@ -506,11 +508,9 @@ SimplifyResult Simplifier::run() {
     if (attrs_.has_uvs() && std::max(texture_bound_, ev.texture_bound) > texture_limit_) {
       // The queue is ordered by the geometric bound, so this edge alone is skipped (until a
       // collapse nearby marks it again) rather than ending the run.
-      cost_[top.h] = std::numeric_limits<double>::infinity();
-      ++version_[top.h];
+      queue_.set_cost(top.h, std::numeric_limits<double>::infinity());
       continue;
     }
-    ++version_[top.h];
     collapse(ev, result);
     if (result.pm.collapses.size() % kProgressEvery == 0) report_progress();
   }
@@ -530,9 +530,18 @@ SimplifyResult Simplifier::run() {
 
 }  // namespace
 
-SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
-  const SimplifyOptions& options = greedy.user;
-  Mesh mesh = input;
+namespace {
+
+// The mesh the loop simplifies: the input without the attributes not asked for, cut into
+// manifold surfaces, and its locked vertices.
+struct Prepared {
+  Mesh mesh;
+  SplitStats split;
+};
+
+Prepared prepare(const Mesh& input, const SimplifyOptions& options) {
+  Prepared p{.mesh = input, .split = {}};
+  Mesh& mesh = p.mesh;
   // Attributes not asked for are dropped (mapping/seams.h: the others constrain the collapses).
   if (!options.keep_uvs) mesh.uvs.clear(), mesh.uv_triangles.clear();
   if (!options.keep_normals) mesh.normals.clear(), mesh.normal_triangles.clear();
@@ -547,28 +556,45 @@ SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
   for (const Tri& t : mesh.triangles)
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
       on_degenerate[t[0]] = on_degenerate[t[1]] = on_degenerate[t[2]] = 1;
-  SplitStats split = make_manifold(mesh);
-  for (size_t v = 0; v < on_degenerate.size(); ++v) split.junction[v] |= on_degenerate[v];
+  p.split = make_manifold(mesh);
+  for (size_t v = 0; v < on_degenerate.size(); ++v) p.split.junction[v] |= on_degenerate[v];
+  return p;
+}
+
+}  // namespace
+
+SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
+  const SimplifyOptions& options = greedy.user;
+  // Memory (docs/memory.md): nothing the loop does not read lives through it. The simplifier
+  // keeps its own renumbered copy, so the prepared mesh (the progressive mesh's base) is freed
+  // before the run and prepared again, identically, after it: a linear pass instead of 24 bytes
+  // per triangle at the peak.
+  auto p = std::make_unique<Prepared>(prepare(input, options));
   // Simplified in Morton order for memory locality, recorded in the caller's (simplify/locality.h).
-  const Renumbering order = spatial_order(mesh);
+  Renumbering order = spatial_order(p->mesh);
   if (options.cancel && options.cancel->load(std::memory_order_relaxed))
     throw Cancelled();  // before the next long step
-  SimplifyResult r;
+  std::unique_ptr<Simplifier> s;
   {
-    // The renumbered copy is a temporary: the simplifier keeps what it needs, and the copy is
-    // freed before the run (it would add 24 bytes per triangle to the peak).
     // Components are labelled on the caller's numbering (removal steps name them so); the
-    // simplifier's triangles follow the renumbering.
-    const std::vector<uint32_t> component = label_components(mesh.triangles, mesh.positions.size(), split.origin);
+    // simplifier's triangles follow the renumbering. The renumbered copy is a temporary.
+    std::vector<uint32_t> component = label_components(p->mesh.triangles, p->mesh.positions.size(), p->split.origin);
     std::vector<uint32_t> renumbered_component(component.size());
     for (size_t t = 0; t < component.size(); ++t) renumbered_component[t] = component[order.tri_old[t]];
-    Simplifier s(renumbered(mesh, order), greedy, renumbered_flags(split.junction, order),
-                 std::move(renumbered_component));
-    r = s.run();
+    component = {};
+    std::vector<uint8_t> locked = renumbered_flags(p->split.junction, order);
+    const Mesh mesh = renumbered(p->mesh, order);
+    p.reset();
+    order.vertex_new = {};  // restore_numbering reads the other two
+    s = std::make_unique<Simplifier>(mesh, greedy, std::move(locked), std::move(renumbered_component));
   }
+  SimplifyResult r = s->run();
+  s.reset();
   restore_numbering(r.pm, order);
-  r.pm.base = std::move(mesh);
-  r.pm.vertex_origin = std::move(split.origin);
+  order = {};
+  Prepared base = prepare(input, options);
+  r.pm.base = std::move(base.mesh);
+  r.pm.vertex_origin = std::move(base.split.origin);
   return r;
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <random>
 
@@ -13,11 +14,18 @@ namespace boundlod {
 using namespace detail;  // internals under test
 namespace {
 
+struct Versioned {
+  double cost;
+  uint32_t h, version;
+};
+
 struct Reference {
   struct Later {  // std::priority_queue pops its largest: "largest" = pops first
-    bool operator()(const QueueEntry& a, const QueueEntry& b) const { return pops_before(b, a); }
+    bool operator()(const Versioned& a, const Versioned& b) const {
+      return pops_before({b.cost, b.h}, {a.cost, a.h});
+    }
   };
-  std::priority_queue<QueueEntry, std::vector<QueueEntry>, Later> pq;
+  std::priority_queue<Versioned, std::vector<Versioned>, Later> pq;
   std::vector<uint32_t> version;
   std::vector<uint8_t> queued;
 
@@ -37,24 +45,28 @@ TEST(EdgeQueue, PopsWhatAQueueOfEveryEntryPopsOnRandomPushesAndReplacements) {
     const size_t n = 1 + rng() % 300;
     EdgeQueue q(n);
     Reference ref(n);
-    // Few distinct costs (and infinity) so that ties by half-edge id are common.
-    const double costs[] = {0.0, 0.5, 1.0, 1.5, 2.0, std::numeric_limits<double>::infinity()};
+    // Few distinct costs (and infinity) so that ties by half-edge id are common, and costs within
+    // one float of each other (the heap's float keys tie; the exact costs must decide).
+    const double one_up = std::nextafter(1.0, 2.0), big = 1e300;
+    const double costs[] = {0.0,    0.5, 1.0, one_up, std::nextafter(one_up, 2.0), 1.5, 2.0, 1e-30, 1.0000001,
+                            big, std::nextafter(big, 0.0), std::numeric_limits<double>::infinity()};
+    constexpr size_t kCosts = sizeof(costs) / sizeof(costs[0]);
     size_t pops = 0;
     for (int op = 0; op < 3000; ++op) {
       if (rng() % 3 != 0) {  // push a new key for an edge (a replacement when it is queued)
         const auto h = static_cast<uint32_t>(rng() % n);
-        const double c = rng() % 4 == 0 ? costs[rng() % 6] : std::ldexp(static_cast<double>(rng() % 1000), -7);
-        const QueueEntry e{c, h, ++ref.version[h]};
-        ref.pq.push(e);
+        const double c = rng() % 2 == 0 ? costs[rng() % kCosts] : std::ldexp(static_cast<double>(rng() % 1000), -7);
+        ref.pq.push({c, h, ++ref.version[h]});
         ref.queued[h] = 1;
-        q.push(e);
+        q.push({c, h});
+        ASSERT_EQ(q.cost(h), c);
       } else {
         ASSERT_EQ(q.empty(), ref.empty());
         if (q.empty()) continue;
-        const QueueEntry a = q.top(), b = ref.pq.top();
+        const QueueEntry a = q.top();
+        const Versioned b = ref.pq.top();
         ASSERT_EQ(a.h, b.h) << "round " << round << ", op " << op;
         ASSERT_EQ(a.cost, b.cost);
-        ASSERT_EQ(a.version, b.version);
         q.pop();
         ref.pq.pop();
         ref.queued[a.h] = 0;
@@ -67,12 +79,32 @@ TEST(EdgeQueue, PopsWhatAQueueOfEveryEntryPopsOnRandomPushesAndReplacements) {
     while (!ref.empty()) {  // drain: the rest in the same order
       ASSERT_FALSE(q.empty());
       ASSERT_EQ(q.top().h, ref.pq.top().h);
-      ASSERT_EQ(q.top().version, ref.pq.top().version);
+      ASSERT_EQ(q.top().cost, ref.pq.top().cost);
       q.pop();
       ref.pq.pop();
     }
     EXPECT_TRUE(q.empty());
     EXPECT_GT(pops, 0u);
+  }
+}
+
+// The heap's keys: the largest float at or below the cost, so that their order never contradicts
+// the costs' (checked against nextafter on the float grid, not a formula).
+TEST(EdgeQueue, FloatKeysAreTheLargestFloatAtOrBelowTheCost) {
+  std::mt19937_64 rng(11);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> cases = {0.0, -0.0, 1.0, std::nextafter(1.0, 2.0), 1e-45, 1e-46, 3.4028234663852886e38,
+                               3.5e38, 1e300, kInf, -kInf, -1.0, -std::nextafter(1.0, 2.0)};
+  for (int i = 0; i < 10000; ++i) cases.push_back(std::ldexp(static_cast<double>(rng() >> 11), -static_cast<int>(rng() % 200)));
+  for (double c : cases) {
+    const float f = float_below(c);
+    EXPECT_LE(static_cast<double>(f), c) << c;
+    const float up = std::nextafter(f, std::numeric_limits<float>::infinity());
+    if (f != std::numeric_limits<float>::infinity()) EXPECT_GT(static_cast<double>(up), c) << c;  // the largest such
+  }
+  for (size_t i = 1; i < cases.size(); ++i) {  // monotone: a smaller key means a smaller cost
+    const double a = cases[i - 1], b = cases[i];
+    if (float_below(a) < float_below(b)) EXPECT_LT(a, b);
   }
 }
 
