@@ -433,7 +433,9 @@ void section_scale(const Args& args) {
              args.scale_n, n_in, gen_s, target, target ? "partial" : "full progressive mesh");
   auto t0 = Clock::now();
   const double cpu0 = cpu_seconds();
-  SimplifyResult r = simplify(mesh, {.target_triangles = target});
+  // As `boundlod pm` runs it: the continuum without certifying its last level (the certifier's
+  // memory is its own, docs/certify.md).
+  SimplifyResult r = simplify(mesh, {.target_triangles = target, .certify = false});
   const double s = seconds_since(t0), cpu = cpu_seconds() - cpu0;
   const size_t hwm1 = proc_status_bytes("VmHWM:");
   fmt::print(

@@ -378,21 +378,41 @@ std::vector<PmPartRemoval> decode_part_removals(Reader& r, const PmFile& file) {
   return out;
 }
 
+// What encode_part writes for `part`, give or take the attributes' and names' few bytes: the
+// payload is reserved once from it (a doubling string held the file up to twice over, and a
+// second string held it again with the header: the end of `boundlod pm`'s peak, docs/memory.md).
+// A reserve that is too large costs address space only; one that is too small only regrows.
+size_t part_bytes_estimate(const PmPart& part) {
+  const ProgressiveMesh& pm = part.pm;
+  const Mesh& m = pm.base;
+  const size_t corner_update = 4 + 8 * (2 + 3 + 4);
+  return kMinPartBytes + part.name.size() + part.material.size() + 24 * m.positions.size() +
+         12 * m.triangles.size() + 4 * pm.vertex_origin.size() + (kCollapseBytes + 4 + 8 + 8) * pm.collapses.size() +
+         16 * m.uvs.size() + 24 * m.normals.size() + 32 * m.colors.size() +
+         12 * (m.uv_triangles.size() + m.normal_triangles.size() + m.color_triangles.size()) +
+         4 * pm.corner_begin.size() + corner_update * pm.corner_updates.size() + 64;
+}
+
 std::string encode_blpm(const PmFile& file) {
-  Writer payload;
-  for (const PmPart& part : file.parts) encode_part(payload, part);
-  if (!file.part_removals.empty()) encode_part_removals(payload, file.part_removals);
-  Writer out;
-  out.bytes().append(kMagic, 4);
+  Writer out;  // the header's 32 bytes, filled in last, then the payload
+  size_t estimate = kHeaderBytes + 16 * file.part_removals.size() + 64;
+  for (const PmPart& part : file.parts) estimate += part_bytes_estimate(part);
+  out.bytes().reserve(estimate);
+  out.bytes().resize(kHeaderBytes);
+  for (const PmPart& part : file.parts) encode_part(out, part);
+  if (!file.part_removals.empty()) encode_part_removals(out, file.part_removals);
+  const std::string_view payload = std::string_view(out.bytes()).substr(kHeaderBytes);
+  Writer header;
+  header.bytes().append(kMagic, 4);
   bool removals = false;
   for (const PmPart& part : file.parts)
     for (const CollapseRecord& c : part.pm.collapses) removals |= is_removal(c);
-  out.u32(!file.part_removals.empty() ? kBlpmPartRemovalVersion : removals ? kBlpmRemovalVersion : kVersion);
-  out.u32(static_cast<uint32_t>(file.parts.size()));
-  out.u32(0);  // reserved flags
-  out.u64(payload.bytes().size());
-  out.u64(fnv1a64(payload.bytes()));
-  out.bytes() += payload.bytes();
+  header.u32(!file.part_removals.empty() ? kBlpmPartRemovalVersion : removals ? kBlpmRemovalVersion : kVersion);
+  header.u32(static_cast<uint32_t>(file.parts.size()));
+  header.u32(0);  // reserved flags
+  header.u64(payload.size());
+  header.u64(fnv1a64(payload));
+  out.bytes().replace(0, kHeaderBytes, header.bytes());
   return std::move(out.bytes());
 }
 

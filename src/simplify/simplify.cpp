@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -539,13 +540,19 @@ struct Prepared {
   SplitStats split;
 };
 
-Prepared prepare(const Mesh& input, const SimplifyOptions& options) {
-  Prepared p{.mesh = input, .split = {}};
-  Mesh& mesh = p.mesh;
-  // Attributes not asked for are dropped (mapping/seams.h: the others constrain the collapses).
+// The input without the attributes not asked for (mapping/seams.h: the others constrain the
+// collapses).
+Mesh with_asked_attributes(const Mesh& input, const SimplifyOptions& options) {
+  Mesh mesh = input;
   if (!options.keep_uvs) mesh.uvs.clear(), mesh.uv_triangles.clear();
   if (!options.keep_normals) mesh.normals.clear(), mesh.normal_triangles.clear();
   if (!options.keep_colors) mesh.colors.clear(), mesh.color_triangles.clear();
+  return mesh;
+}
+
+Prepared prepare(const Mesh& input, const SimplifyOptions& options) {
+  Prepared p{.mesh = with_asked_attributes(input, options), .split = {}};
+  Mesh& mesh = p.mesh;
   // The paper's split into manifold surfaces (§8); see mesh/split.h. Going beyond it, the
   // junction vertices are locked so that the pieces stay joined there.
   // A face with a repeated vertex is a segment (or a point), not surface: it is dropped. Its
@@ -565,11 +572,13 @@ Prepared prepare(const Mesh& input, const SimplifyOptions& options) {
 
 SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
   const SimplifyOptions& options = greedy.user;
-  // Memory (docs/memory.md): nothing the loop does not read lives through it. The simplifier
-  // keeps its own renumbered copy, so the prepared mesh (the progressive mesh's base) is freed
-  // before the run and prepared again, identically, after it: a linear pass instead of 24 bytes
-  // per triangle at the peak.
   auto p = std::make_unique<Prepared>(prepare(input, options));
+  // Memory (docs/memory.md): the simplifier keeps its own renumbered copy, so the prepared mesh
+  // (the progressive mesh's base) lives through the run only when the split changed it. A split
+  // that changed nothing (a clean manifold input: no triangle dropped, turned or renumbered, no
+  // vertex added) leaves the base the input itself, copied again after the run.
+  const bool split_is_identity =
+      p->mesh.positions.size() == input.positions.size() && p->mesh.triangles == input.triangles;
   // Simplified in Morton order for memory locality, recorded in the caller's (simplify/locality.h).
   Renumbering order = spatial_order(p->mesh);
   if (options.cancel && options.cancel->load(std::memory_order_relaxed))
@@ -583,18 +592,25 @@ SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
     for (size_t t = 0; t < component.size(); ++t) renumbered_component[t] = component[order.tri_old[t]];
     component = {};
     std::vector<uint8_t> locked = renumbered_flags(p->split.junction, order);
+    p->split.junction = {};
     const Mesh mesh = renumbered(p->mesh, order);
-    p.reset();
-    order.vertex_new = {};  // restore_numbering reads the other two
+    if (split_is_identity) p.reset();
+    order.vertex_new = {};  // restore_numbering reads vertex_old, and tri_old for corner updates
+    if (!mesh.has_uvs() && !mesh.has_normals() && !mesh.has_colors()) order.tri_old = {};
     s = std::make_unique<Simplifier>(mesh, greedy, std::move(locked), std::move(renumbered_component));
   }
   SimplifyResult r = s->run();
   s.reset();
   restore_numbering(r.pm, order);
   order = {};
-  Prepared base = prepare(input, options);
-  r.pm.base = std::move(base.mesh);
-  r.pm.vertex_origin = std::move(base.split.origin);
+  if (split_is_identity) {
+    r.pm.base = with_asked_attributes(input, options);
+    r.pm.vertex_origin.resize(r.pm.base.positions.size());
+    std::iota(r.pm.vertex_origin.begin(), r.pm.vertex_origin.end(), 0u);  // what the split's would be
+  } else {
+    r.pm.base = std::move(p->mesh);
+    r.pm.vertex_origin = std::move(p->split.origin);
+  }
   return r;
 }
 
