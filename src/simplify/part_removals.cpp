@@ -1,5 +1,7 @@
 #include "simplify/part_removals.h"
 
+#include <algorithm>
+
 #include "simplify/components.h"
 
 namespace boundlod::detail {
@@ -24,6 +26,10 @@ PartRemovalOrder part_removal_order(const Scene& scene, double limit) {
 
 PartRemovalOrder part_removal_order(const std::vector<const Mesh*>& parts, double limit) {
   PartRemovalOrder order;
+  // Fewer than two parts with triangles: nothing to remove, and no copy of a large single part
+  // (the end of `boundlod pm`'s peak, docs/memory.md).
+  if (std::count_if(parts.begin(), parts.end(), [](const Mesh* m) { return m && !m->triangles.empty(); }) < 2)
+    return order;
   std::vector<Vec3> positions;
   std::vector<Tri> triangles;
   std::vector<uint32_t> label, part_of;  // per triangle: its part's label; per label: the part

@@ -9,6 +9,10 @@
 #include <stdexcept>
 #include <string>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/global_control.h>
@@ -59,6 +63,20 @@ constexpr double kReachShare = 0.3;
 constexpr double kLateSlack = 0.05;
 constexpr double kLateSlackOfDiagonal = 1e-8;
 
+// A step as the loop records it (docs/memory.md): 40 bytes instead of a CollapseRecord's 56. The
+// running maxima a record also holds (`bound`, `texture_bound`) are rebuilt from these after the
+// run, by the loop's own arithmetic (expand_steps), once the simplifier's arrays are freed.
+struct Step {
+  uint32_t kept, removed;
+  Vec3 position;
+  double bound;  // a collapse: its own bound (local_bound); a removal: D(R) of all removed so far
+};
+
+struct Steps {
+  std::vector<Step> steps;
+  std::vector<double> texture;  // texture_bound after each step; empty while every one is 0
+};
+
 class Simplifier {
  public:
   Simplifier(const Mesh& mesh, const GreedyOptions& options, std::vector<uint8_t> locked,
@@ -95,7 +113,9 @@ class Simplifier {
     if (options_.order == Order::Estimate) diagonal_ = bbox_diagonal(mesh);
   }
 
-  SimplifyResult run();  // the progressive mesh without its base (the caller sets it)
+  // The progressive mesh without its base and its steps (the caller sets them: take_steps).
+  SimplifyResult run();
+  Steps take_steps() { return std::move(steps_); }
 
  private:
   MeshView view() const {
@@ -173,7 +193,15 @@ class Simplifier {
   std::unique_ptr<ComponentRemovals> removals_;
   double removed_bound_ = 0;
   double total_bound_ = 0;  // the running maximum of mapping bound + D, as recorded
-  size_t max_steps_ = 0;     // at most this many records (run reserves them)
+  size_t max_steps_ = 0;     // at most this many steps (run reserves them)
+  Steps steps_;
+  void record(const Step& step) {
+    if (texture_bound_ != 0 || !steps_.texture.empty()) {
+      steps_.texture.resize(steps_.steps.size(), 0.0);  // the steps before had none
+      steps_.texture.push_back(texture_bound_);
+    }
+    steps_.steps.push_back(step);
+  }
 };
 
 // Every edge once, before the first collapse: independent evaluations of one unchanging mesh, so
@@ -354,7 +382,7 @@ void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) 
   texture_bound_ = std::max(texture_bound_, ev.texture_bound);
   attrs_.apply(conn_, ev, a, result.pm);
   total_bound_ = std::max(total_bound_, with_removed(bound_));
-  result.pm.collapses.push_back({a, b, ev.position, total_bound_, texture_bound_, ev.bound});
+  record({.kept = a, .removed = b, .position = ev.position, .bound = ev.bound});
   result.pm.triangles_after.push_back(conn_.alive_triangles);
   if (research_.heavy_checks) {
     std::string problem = validate_around(conn_, a);
@@ -445,7 +473,7 @@ void Simplifier::remove_component(uint32_t c, SimplifyResult& result) {
     for (uint32_t k = 0; k < 3; ++k) conn_.vertex_he[conn_.he_vertex[3 * t + k]] = kNone;
   }
   total_bound_ = std::max(total_bound_, with_removed(bound_));
-  result.pm.collapses.push_back({c, kComponentRemoved, {}, total_bound_, texture_bound_});
+  record({.kept = c, .removed = kComponentRemoved, .position = {}, .bound = removed_bound_});
   result.pm.triangles_after.push_back(conn_.alive_triangles);
   if (attrs_.active()) {  // no corner changes
     if (result.pm.corner_begin.empty()) result.pm.corner_begin.push_back(0);
@@ -457,7 +485,7 @@ SimplifyResult Simplifier::run() {
   SimplifyResult result;
   // Reserved once (docs/memory.md): a doubling vector holds its records twice while it grows, and
   // the pages of the reserve that no record reaches are never touched.
-  result.pm.collapses.reserve(max_steps_);
+  steps_.steps.reserve(max_steps_);
   result.pm.triangles_after.reserve(max_steps_ + 1);
   result.pm.triangles_after.push_back(conn_.alive_triangles);
   concurrency_ = static_cast<int>(
@@ -513,7 +541,7 @@ SimplifyResult Simplifier::run() {
       continue;
     }
     collapse(ev, result);
-    if (result.pm.collapses.size() % kProgressEvery == 0) report_progress();
+    if (steps_.steps.size() % kProgressEvery == 0) report_progress();
   }
   if (queue_.empty() && conn_.alive_triangles <= options_.target_triangles) result.stop = StopReason::TargetTriangles;
   if (research_.heavy_checks) {
@@ -525,8 +553,29 @@ SimplifyResult Simplifier::run() {
   result.texture_bound = texture_bound_;
   result.uv_lipschitz = attrs_.lipschitz();
   result.evaluations = cheap_ ? final_evaluations_ : evaluations_;
-  result.collapses = result.pm.collapses.size();
+  result.collapses = steps_.steps.size();
   return result;
+}
+
+// The records of the steps, with the running maxima as the loop computed them: mapping bound
+// bound_ = max of the collapses' bounds, total = max of bound_ + D(R) (with_removed).
+void expand_steps(const Steps& s, ProgressiveMesh& pm) {
+  pm.collapses.reserve(s.steps.size());
+  double bound = 0, removed = 0, total = 0;
+  for (size_t k = 0; k < s.steps.size(); ++k) {
+    const Step& step = s.steps[k];
+    const double texture = s.texture.empty() ? 0.0 : s.texture[k];
+    const bool removal = step.removed == kComponentRemoved;
+    if (removal)
+      removed = step.bound;
+    else
+      bound = std::max(bound, step.bound);
+    total = std::max(total, removed > 0 ? geom::add_up(bound, removed) : bound);
+    if (removal)
+      pm.collapses.push_back({step.kept, kComponentRemoved, {}, total, texture});
+    else
+      pm.collapses.push_back({step.kept, step.removed, step.position, total, texture, step.bound});
+  }
 }
 
 }  // namespace
@@ -568,6 +617,16 @@ Prepared prepare(const Mesh& input, const SimplifyOptions& options) {
   return p;
 }
 
+// The setup's temporaries (split, renumbering, connectivity) are freed by now, but glibc keeps
+// the pages of freed blocks below its mmap threshold (which grows up to 32 MB as large blocks are
+// freed), and the loop's own arrays mostly come from fresh mappings: without this, those pages
+// stay resident through the whole run (docs/memory.md).
+void release_free_memory() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+}
+
 }  // namespace
 
 SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
@@ -599,8 +658,12 @@ SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
     if (!mesh.has_uvs() && !mesh.has_normals() && !mesh.has_colors()) order.tri_old = {};
     s = std::make_unique<Simplifier>(mesh, greedy, std::move(locked), std::move(renumbered_component));
   }
+  release_free_memory();
   SimplifyResult r = s->run();
+  Steps steps = s->take_steps();
   s.reset();
+  expand_steps(steps, r.pm);
+  steps = {};
   restore_numbering(r.pm, order);
   order = {};
   if (split_is_identity) {
