@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <random>
 #include <set>
+#include <string>
 #include <stdexcept>
 
 #include "boundlod/generate.h"
@@ -73,6 +76,78 @@ TEST(Connectivity, RandomCollapsesOnTerrain) { collapse_until_stuck(make_terrain
 TEST(Connectivity, RejectsNonManifoldEdge) {
   Mesh fins = make_fins(3, 3);
   EXPECT_THROW(build_connectivity(fins.triangles, fins.positions.size()), std::invalid_argument);
+}
+
+// The construction by a map of directed edges, scanning the triangles in order: the first error
+// it meets, or "" with every half-edge's twin.
+std::string reference_scan(const std::vector<Tri>& tris, size_t vertices, std::vector<uint32_t>& twin) {
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> directed;
+  for (size_t t = 0; t < tris.size(); ++t) {
+    const Tri& tri = tris[t];
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+      return "triangle " + std::to_string(t) + " repeats a vertex";
+    for (int k = 0; k < 3; ++k) {
+      if (tri[k] >= vertices) return "triangle " + std::to_string(t) + " index out of range";
+      const uint32_t a = tri[k], b = tri[(k + 1) % 3];
+      if (!directed.emplace(std::make_pair(a, b), static_cast<uint32_t>(3 * t + k)).second)
+        return "edge " + std::to_string(a) + "-" + std::to_string(b) +
+               " is non-manifold or inconsistently oriented (triangle " + std::to_string(t) + ")";
+    }
+  }
+  twin.assign(3 * tris.size(), kNone);
+  for (size_t h = 0; h < twin.size(); ++h) {
+    const Tri& tri = tris[h / 3];
+    auto it = directed.find({tri[(h % 3 + 1) % 3], tri[h % 3]});
+    if (it != directed.end()) twin[h] = it->second;
+  }
+  return "";
+}
+
+// Torus meshes with random damage (turned, repeated, degenerate, out-of-range and re-pointed
+// triangles): the same twins, or the same first error, as the reference scan.
+TEST(Connectivity, BuildsWhatAMapOfDirectedEdgesBuildsAndFailsWhereItFails) {
+  std::mt19937 rng(5);
+  int built = 0, edge_errors = 0, other_errors = 0;
+  for (int round = 0; round < 300; ++round) {
+    const Mesh m = make_wrinkled_torus(4 + static_cast<int>(rng() % 5));
+    std::vector<Tri> tris = m.triangles;
+    const auto n = static_cast<uint32_t>(m.positions.size());
+    const int damage = static_cast<int>(rng() % 4);
+    for (int d = 0; d < damage; ++d) {
+      Tri& t = tris[rng() % tris.size()];
+      switch (rng() % 5) {
+        case 0: std::swap(t[1], t[2]); break;
+        case 1: tris.push_back(tris[rng() % tris.size()]); break;
+        case 2: t[1] = t[0]; break;
+        case 3: t[2] = n + rng() % 3; break;
+        default: t[0] = static_cast<uint32_t>(rng() % n); break;
+      }
+    }
+    std::vector<uint32_t> twin;
+    const std::string expected = reference_scan(tris, n, twin);
+    std::string got;
+    Connectivity c;
+    try {
+      c = build_connectivity(tris, n);
+    } catch (const std::invalid_argument& e) {
+      got = e.what();
+    }
+    if (expected.empty() && got.rfind("vertex ", 0) == 0) {  // the fan check after the twins
+      ++other_errors;
+      continue;
+    }
+    ASSERT_EQ(got, expected) << "round " << round;
+    if (expected.empty()) {
+      ASSERT_EQ(c.twin, twin) << "round " << round;
+      ++built;
+    } else {
+      edge_errors += expected.rfind("edge ", 0) == 0;
+      other_errors += expected.rfind("edge ", 0) != 0;
+    }
+  }
+  EXPECT_GT(built, 30);  // each kind of outcome happened
+  EXPECT_GT(edge_errors, 30);
+  EXPECT_GT(other_errors, 30);
 }
 
 TEST(Connectivity, RejectsNonManifoldVertex) {
