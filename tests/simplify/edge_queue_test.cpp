@@ -100,11 +100,15 @@ TEST(EdgeQueue, FloatKeysAreTheLargestFloatAtOrBelowTheCost) {
     const float f = float_below(c);
     EXPECT_LE(static_cast<double>(f), c) << c;
     const float up = std::nextafter(f, std::numeric_limits<float>::infinity());
-    if (f != std::numeric_limits<float>::infinity()) EXPECT_GT(static_cast<double>(up), c) << c;  // the largest such
+    if (f != std::numeric_limits<float>::infinity()) {
+      EXPECT_GT(static_cast<double>(up), c) << c;  // the largest such
+    }
   }
   for (size_t i = 1; i < cases.size(); ++i) {  // monotone: a smaller key means a smaller cost
     const double a = cases[i - 1], b = cases[i];
-    if (float_below(a) < float_below(b)) EXPECT_LT(a, b);
+    if (float_below(a) < float_below(b)) {
+      EXPECT_LT(a, b);
+    }
   }
 }
 
