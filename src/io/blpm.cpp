@@ -386,9 +386,9 @@ size_t part_bytes_estimate(const PmPart& part) {
   const ProgressiveMesh& pm = part.pm;
   const Mesh& m = pm.base;
   const size_t corner_update = 4 + 8 * (2 + 3 + 4);
-  return kMinPartBytes + part.name.size() + part.material.size() + 24 * m.positions.size() +
-         12 * m.triangles.size() + 4 * pm.vertex_origin.size() + (kCollapseBytes + 4 + 8 + 8) * pm.collapses.size() +
-         16 * m.uvs.size() + 24 * m.normals.size() + 32 * m.colors.size() +
+  return kMinPartBytes + part.name.size() + part.material.size() + 24 * m.positions.size() + 12 * m.triangles.size() +
+         4 * pm.vertex_origin.size() + (kCollapseBytes + 4 + 8 + 8) * pm.collapses.size() + 16 * m.uvs.size() +
+         24 * m.normals.size() + 32 * m.colors.size() +
          12 * (m.uv_triangles.size() + m.normal_triangles.size() + m.color_triangles.size()) +
          4 * pm.corner_begin.size() + corner_update * pm.corner_updates.size() + 64;
 }

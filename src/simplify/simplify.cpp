@@ -137,7 +137,9 @@ class Simplifier {
   // edge is gone or another half-edge now stands for it.
   bool current(const QueueEntry& e) const { return conn_.tri_alive[tri_of(e.h)] && canonical(e.h) == e.h; }
   bool flag(uint32_t h, uint8_t f) const { return (flags_[h] & f) != 0; }
-  void set_flag(uint32_t h, uint8_t f, bool on) { flags_[h] = static_cast<uint8_t>(on ? flags_[h] | f : flags_[h] & ~f); }
+  void set_flag(uint32_t h, uint8_t f, bool on) {
+    flags_[h] = static_cast<uint8_t>(on ? flags_[h] | f : flags_[h] & ~f);
+  }
   void unique_affected();
   double cost_of(const MeshView& v, uint32_t h, EvalScratch& scratch) const;
   void costs_of(const std::vector<uint32_t>& edges);
@@ -193,7 +195,7 @@ class Simplifier {
   std::unique_ptr<ComponentRemovals> removals_;
   double removed_bound_ = 0;
   double total_bound_ = 0;  // the running maximum of mapping bound + D, as recorded
-  size_t max_steps_ = 0;     // at most this many steps (run reserves them)
+  size_t max_steps_ = 0;    // at most this many steps (run reserves them)
   Steps steps_;
   void record(const Step& step) {
     if (texture_bound_ != 0 || !steps_.texture.empty()) {
@@ -220,7 +222,8 @@ void Simplifier::evaluate_all() {
     for (uint32_t h = r.begin(); h < r.end(); ++h) {
       // TBB hands out chunks far larger than the grain size: look every 64 edges.
       if (h % 64 == 0 && cancelled()) return;  // the run is thrown away below
-      if (canonical(h) == h) queue_.set_cost(h, cost_of(v, h, scratch));  // distinct h: no race
+      // Each h is written by one thread only, and none is queued yet.
+      if (canonical(h) == h) queue_.set_cost(h, cost_of(v, h, scratch));
     }
   });
   for (uint32_t h = 0; h < n; ++h) {

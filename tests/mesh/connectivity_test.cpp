@@ -5,8 +5,8 @@
 #include <map>
 #include <random>
 #include <set>
-#include <string>
 #include <stdexcept>
+#include <string>
 
 #include "boundlod/generate.h"
 

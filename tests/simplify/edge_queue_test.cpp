@@ -21,9 +21,7 @@ struct Versioned {
 
 struct Reference {
   struct Later {  // std::priority_queue pops its largest: "largest" = pops first
-    bool operator()(const Versioned& a, const Versioned& b) const {
-      return pops_before({b.cost, b.h}, {a.cost, a.h});
-    }
+    bool operator()(const Versioned& a, const Versioned& b) const { return pops_before({b.cost, b.h}, {a.cost, a.h}); }
   };
   std::priority_queue<Versioned, std::vector<Versioned>, Later> pq;
   std::vector<uint32_t> version;
@@ -48,8 +46,9 @@ TEST(EdgeQueue, PopsWhatAQueueOfEveryEntryPopsOnRandomPushesAndReplacements) {
     // Few distinct costs (and infinity) so that ties by half-edge id are common, and costs within
     // one float of each other (the heap's float keys tie; the exact costs must decide).
     const double one_up = std::nextafter(1.0, 2.0), big = 1e300;
-    const double costs[] = {0.0,    0.5, 1.0, one_up, std::nextafter(one_up, 2.0), 1.5, 2.0, 1e-30, 1.0000001,
-                            big, std::nextafter(big, 0.0), std::numeric_limits<double>::infinity()};
+    const double costs[] = {
+        0.0, 0.5,   1.0,       one_up, std::nextafter(one_up, 2.0), 1.5,
+        2.0, 1e-30, 1.0000001, big,    std::nextafter(big, 0.0),    std::numeric_limits<double>::infinity()};
     constexpr size_t kCosts = sizeof(costs) / sizeof(costs[0]);
     size_t pops = 0;
     for (int op = 0; op < 3000; ++op) {
@@ -93,9 +92,11 @@ TEST(EdgeQueue, PopsWhatAQueueOfEveryEntryPopsOnRandomPushesAndReplacements) {
 TEST(EdgeQueue, FloatKeysAreTheLargestFloatAtOrBelowTheCost) {
   std::mt19937_64 rng(11);
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::vector<double> cases = {0.0, -0.0, 1.0, std::nextafter(1.0, 2.0), 1e-45, 1e-46, 3.4028234663852886e38,
-                               3.5e38, 1e300, kInf, -kInf, -1.0, -std::nextafter(1.0, 2.0)};
-  for (int i = 0; i < 10000; ++i) cases.push_back(std::ldexp(static_cast<double>(rng() >> 11), -static_cast<int>(rng() % 200)));
+  std::vector<double> cases = {
+      0.0,  -0.0,  1.0,  std::nextafter(1.0, 2.0), 1e-45, 1e-46, 3.4028234663852886e38, 3.5e38, 1e300,
+      kInf, -kInf, -1.0, -std::nextafter(1.0, 2.0)};
+  for (int i = 0; i < 10000; ++i)
+    cases.push_back(std::ldexp(static_cast<double>(rng() >> 11), -static_cast<int>(rng() % 200)));
   for (double c : cases) {
     const float f = float_below(c);
     EXPECT_LE(static_cast<double>(f), c) << c;
