@@ -5,8 +5,13 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <stdexcept>
 #include <string>
+
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/enumerable_thread_specific.h>
@@ -58,6 +63,20 @@ constexpr double kReachShare = 0.3;
 constexpr double kLateSlack = 0.05;
 constexpr double kLateSlackOfDiagonal = 1e-8;
 
+// A step as the loop records it (docs/memory.md): 40 bytes instead of a CollapseRecord's 56. The
+// running maxima a record also holds (`bound`, `texture_bound`) are rebuilt from these after the
+// run, by the loop's own arithmetic (expand_steps), once the simplifier's arrays are freed.
+struct Step {
+  uint32_t kept, removed;
+  Vec3 position;
+  double bound;  // a collapse: its own bound (local_bound); a removal: D(R) of all removed so far
+};
+
+struct Steps {
+  std::vector<Step> steps;
+  std::vector<double> texture;  // texture_bound after each step; empty while every one is 0
+};
+
 class Simplifier {
  public:
   Simplifier(const Mesh& mesh, const GreedyOptions& options, std::vector<uint8_t> locked,
@@ -68,11 +87,8 @@ class Simplifier {
         positions_(mesh.positions),
         conn_(build_connectivity(mesh.triangles, mesh.positions.size())),
         boxes_(mesh.triangles.size()),
-        version_(conn_.twin.size(), 0),
-        dirty_(conn_.twin.size(), 0),
-        cost_(conn_.twin.size(), std::numeric_limits<double>::infinity()),
+        flags_(conn_.twin.size(), 0),
         queue_(conn_.twin.size()),
-        touched_(conn_.twin.size(), 0),
         attrs_(mesh, conn_, options.user) {
     // The queue is ordered by the bound at the paper's height (§5.2), which is cheap, computed
     // without the rounding intervals' second ends: nearly the same bound (see
@@ -88,14 +104,18 @@ class Simplifier {
     texture_limit_ = options.user.max_texture_error;
     if (options.uv_rounding > 0 && std::isfinite(texture_limit_))
       texture_limit_ -= attrs_.lipschitz() * options.uv_rounding;
-    if (!options.user.keep_components && component_count(component) > 1)
+    const uint32_t components = component_count(component);
+    // Every step removes a triangle, a collapse a vertex, a removal a component.
+    max_steps_ = std::min(mesh.triangles.size(), mesh.positions.size() + components);
+    if (!options.user.keep_components && components > 1)
       removals_ = std::make_unique<ComponentRemovals>(mesh.positions, mesh.triangles, std::move(component));
     if (cheap_) quadrics_ = vertex_quadrics(conn_, positions_);
-    if (options_.order == Order::Estimate) exact_key_.assign(conn_.twin.size(), 0);
     if (options_.order == Order::Estimate) diagonal_ = bbox_diagonal(mesh);
   }
 
-  SimplifyResult run();  // the progressive mesh without its base (the caller sets it)
+  // The progressive mesh without its base and its steps (the caller sets them: take_steps).
+  SimplifyResult run();
+  Steps take_steps() { return std::move(steps_); }
 
  private:
   MeshView view() const {
@@ -113,9 +133,14 @@ class Simplifier {
   double estimated_bound(uint32_t h, Vec3 p);
   void push_cheap(uint32_t h);
   bool later_than_next(double bound);
-  bool current(const QueueEntry& e) const {
-    return conn_.tri_alive[tri_of(e.h)] && canonical(e.h) == e.h && e.version == version_[e.h];
+  // A queued entry is its edge's latest (simplify/edge_queue.h), so it is current unless the
+  // edge is gone or another half-edge now stands for it.
+  bool current(const QueueEntry& e) const { return conn_.tri_alive[tri_of(e.h)] && canonical(e.h) == e.h; }
+  bool flag(uint32_t h, uint8_t f) const { return (flags_[h] & f) != 0; }
+  void set_flag(uint32_t h, uint8_t f, bool on) {
+    flags_[h] = static_cast<uint8_t>(on ? flags_[h] | f : flags_[h] & ~f);
   }
+  void unique_affected();
   double cost_of(const MeshView& v, uint32_t h, EvalScratch& scratch) const;
   void costs_of(const std::vector<uint32_t>& edges);
   void evaluate_and_push(uint32_t h);
@@ -137,7 +162,6 @@ class Simplifier {
   std::vector<Quadric> quadrics_;   // per vertex, with cheap_: its quadric (summed on collapse)
   std::vector<uint32_t> key_ring_;  // estimated_bound's
   double diagonal_ = 0;             // of the input, with Order::Estimate (kLateSlackOfDiagonal)
-  std::vector<uint8_t> exact_key_;  // per half-edge, with Order::Estimate: its key is its proven bound
   bool limited_ = false;            // with cheap_: an edge was skipped because its bound exceeded max_error
   std::vector<uint8_t> locked_;
   CollapseOptions eval_options_, final_options_;
@@ -148,13 +172,15 @@ class Simplifier {
   std::vector<Vec3> positions_;
   Connectivity conn_;
   std::vector<Box> boxes_;
-  std::vector<uint32_t> version_;  // per half-edge: bumps whenever its queue entry goes stale
-  std::vector<uint8_t> dirty_;     // lazy strategy: needs re-evaluation before use
-  std::vector<double> cost_;       // last evaluated bound per half-edge (infinity: not collapsible)
-  EdgeQueue queue_;                // one entry per edge: its latest (simplify/edge_queue.h)
+  // Per half-edge, one byte of flags (docs/memory.md): kDirty (lazy strategy: needs
+  // re-evaluation before use), kExactKey (Order::Estimate: its key is its proven bound), kSeen
+  // (collapse: already in affected_; cleared again before the collapse returns).
+  static constexpr uint8_t kDirty = 1, kExactKey = 2, kSeen = 4;
+  std::vector<uint8_t> flags_;
+  // One entry per edge: its latest, with the last evaluated bound per half-edge (queue_.cost,
+  // infinity: not collapsible) (simplify/edge_queue.h).
+  EdgeQueue queue_;
   std::vector<uint32_t> affected_, ring_;
-  std::vector<uint32_t> touched_;  // per half-edge: the stamp_ of the last collapse that affected it
-  uint32_t stamp_ = 0;
   std::vector<QueueEntry> ahead_;      // reevaluate_ahead: dirty entries taken off the queue
   std::vector<uint32_t> ahead_edges_;  // their half-edges
   std::vector<double> batch_cost_;     // costs_of: the costs of the edges given
@@ -169,6 +195,15 @@ class Simplifier {
   std::unique_ptr<ComponentRemovals> removals_;
   double removed_bound_ = 0;
   double total_bound_ = 0;  // the running maximum of mapping bound + D, as recorded
+  size_t max_steps_ = 0;    // at most this many steps (run reserves them)
+  Steps steps_;
+  void record(const Step& step) {
+    if (texture_bound_ != 0 || !steps_.texture.empty()) {
+      steps_.texture.resize(steps_.steps.size(), 0.0);  // the steps before had none
+      steps_.texture.push_back(texture_bound_);
+    }
+    steps_.steps.push_back(step);
+  }
 };
 
 // Every edge once, before the first collapse: independent evaluations of one unchanging mesh, so
@@ -187,14 +222,14 @@ void Simplifier::evaluate_all() {
     for (uint32_t h = r.begin(); h < r.end(); ++h) {
       // TBB hands out chunks far larger than the grain size: look every 64 edges.
       if (h % 64 == 0 && cancelled()) return;  // the run is thrown away below
-      if (canonical(h) == h) cost_[h] = cost_of(v, h, scratch);
+      // Each h is written by one thread only, and none is queued yet.
+      if (canonical(h) == h) queue_.set_cost(h, cost_of(v, h, scratch));
     }
   });
   for (uint32_t h = 0; h < n; ++h) {
     if (canonical(h) != h) continue;
-    ++version_[h];
     ++evaluations_;
-    queue_.push({cost_[h], h, version_[h]});
+    queue_.push({queue_.cost(h), h});
   }
 }
 
@@ -228,11 +263,8 @@ double Simplifier::estimated_bound(uint32_t h, Vec3 p) {
 
 // With cheap_: h gets its key now (no dirty marks, the key costs less than a check).
 void Simplifier::push_cheap(uint32_t h) {
-  ++version_[h];
-  if (!exact_key_.empty()) exact_key_[h] = 0;
-  dirty_[h] = 0;
-  cost_[h] = cheap_key(h);
-  queue_.push({cost_[h], h, version_[h]});
+  set_flag(h, kDirty | kExactKey, false);
+  queue_.push({cheap_key(h), h});
 }
 
 // The queue key of h: its bound, or infinity when it cannot be collapsed now.
@@ -259,11 +291,9 @@ void Simplifier::evaluate_and_push(uint32_t h) { push_evaluated(h, cost_of(view(
 // Edges that cannot be collapsed now stay in the queue at infinite cost: if a later collapse
 // nearby marks them dirty, they are looked at again once everything finite has gone.
 void Simplifier::push_evaluated(uint32_t h, double cost) {
-  ++version_[h];
-  dirty_[h] = 0;
+  set_flag(h, kDirty, false);
   ++evaluations_;
-  cost_[h] = cost;
-  queue_.push({cost, h, version_[h]});
+  queue_.push({cost, h});
 }
 
 // Several threads, and `first` (just popped) is dirty: the dirty entries right behind it are
@@ -283,18 +313,18 @@ void Simplifier::reevaluate_ahead(const QueueEntry& first) {
       queue_.pop();  // stale: the loop would drop it too
       continue;
     }
-    if (!dirty_[next.h]) break;
+    if (!flag(next.h, kDirty)) break;
     ahead_.push_back(next);
     ahead_edges_.push_back(next.h);
     queue_.pop();
   }
   costs_of(ahead_edges_);
-  QueueEntry best{std::numeric_limits<double>::infinity(), ~uint32_t{0}, 0};  // smallest taken so far
+  QueueEntry best{std::numeric_limits<double>::infinity(), ~uint32_t{0}};  // smallest taken so far
   size_t i = 0;
   for (; i < ahead_.size(); ++i) {
     if (i > 0 && !pops_before(ahead_[i], best)) break;  // `best` would pop first
     push_evaluated(ahead_[i].h, batch_cost_[i]);
-    const QueueEntry taken{batch_cost_[i], ahead_[i].h, 0};
+    const QueueEntry taken{batch_cost_[i], ahead_[i].h};
     if (i == 0 || pops_before(taken, best)) best = taken;
   }
   for (; i < ahead_.size(); ++i) queue_.push(ahead_[i]);
@@ -312,14 +342,13 @@ void Simplifier::evaluate_now(const std::vector<uint32_t>& edges) {
 void Simplifier::mark_dirty(uint32_t h) {
   // An edge that could not be collapsed has no meaningful queue position: find out now whether
   // the change made it collapsible (otherwise it would wait behind every finite entry).
-  if (cost_[h] == std::numeric_limits<double>::infinity()) {
+  if (queue_.cost(h) == std::numeric_limits<double>::infinity()) {
     immediate_.push_back(h);  // evaluated by the caller, together with the others
     return;
   }
-  if (dirty_[h]) return;
-  dirty_[h] = 1;
-  ++version_[h];
-  queue_.push({cost_[h], h, version_[h]});
+  if (flag(h, kDirty)) return;
+  set_flag(h, kDirty, true);
+  queue_.push({queue_.cost(h), h});
 }
 
 // Edges whose neighbourhood includes a triangle at v: every edge at v or at one of its neighbours.
@@ -329,6 +358,20 @@ void Simplifier::touch_around(uint32_t v) {
     affected_.push_back(canonical(g));           // v → x
     affected_.push_back(canonical(prev_he(g)));  // y → v (the only way to reach a border's last edge)
   }
+}
+
+// Each edge of affected_ once, in first-seen order (the order does not matter: the queue's order
+// is total and the evaluations all see the same mesh). A flag bit instead of a sort: no branches
+// to mispredict; one bit instead of a 32-bit stamp per half-edge (docs/memory.md).
+void Simplifier::unique_affected() {
+  size_t n = 0;
+  for (uint32_t e : affected_) {
+    affected_[n] = e;
+    n += !flag(e, kSeen);
+    flags_[e] |= kSeen;
+  }
+  affected_.resize(n);
+  for (uint32_t e : affected_) set_flag(e, kSeen, false);
 }
 
 void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) {
@@ -342,7 +385,7 @@ void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) 
   texture_bound_ = std::max(texture_bound_, ev.texture_bound);
   attrs_.apply(conn_, ev, a, result.pm);
   total_bound_ = std::max(total_bound_, with_removed(bound_));
-  result.pm.collapses.push_back({a, b, ev.position, total_bound_, texture_bound_, ev.bound});
+  record({.kept = a, .removed = b, .position = ev.position, .bound = ev.bound});
   result.pm.triangles_after.push_back(conn_.alive_triangles);
   if (research_.heavy_checks) {
     std::string problem = validate_around(conn_, a);
@@ -355,16 +398,7 @@ void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) 
   touch_around(a);
   for (uint32_t g : around) touch_around(conn_.target(g));
   if (conn_.is_border_vertex(a)) touch_around(conn_.origin(prev_he(around.back())));
-  // Each edge once, in first-seen order (the order does not matter: the queue's order is total
-  // and the evaluations all see the same mesh). Stamps instead of a sort: no branches to mispredict.
-  ++stamp_;
-  size_t n = 0;
-  for (uint32_t e : affected_) {
-    affected_[n] = e;
-    n += touched_[e] != stamp_;
-    touched_[e] = stamp_;
-  }
-  affected_.resize(n);
+  unique_affected();
   if (cheap_) {  // every key near a changed; an edge refused before is tried again (as §7.1 does)
     for (uint32_t e : affected_) push_cheap(e);
     return;
@@ -389,7 +423,7 @@ bool Simplifier::next_collapse(CollapseEvaluation& ev, QueueEntry& entry) {
     queue_.pop();
     const uint32_t h = entry.h;
     if (!current(entry)) continue;
-    if (dirty_[h]) {  // §7.1: re-evaluate, put back, pick again
+    if (flag(h, kDirty)) {  // §7.1: re-evaluate, put back, pick again
       if (concurrency_ > 1)
         reevaluate_ahead(entry);
       else
@@ -405,16 +439,13 @@ bool Simplifier::next_collapse(CollapseEvaluation& ev, QueueEntry& entry) {
     // the high ends of the crossings' rounding intervals, which the key leaves out
     // (OverlayInput::key_only). The edge is then not collapsible until a collapse nearby.
     if (!ev.ok()) {
-      cost_[h] = std::numeric_limits<double>::infinity();
-      ++version_[h];
+      queue_.set_cost(h, std::numeric_limits<double>::infinity());
       continue;
     }
-    if (options_.order == Order::Estimate && !exact_key_[h] && later_than_next(ev.bound)) {
+    if (options_.order == Order::Estimate && !flag(h, kExactKey) && later_than_next(ev.bound)) {
       // Estimated too low: back in at its proven bound, which is now its key until a change nearby.
-      ++version_[h];
-      cost_[h] = ev.bound;
-      exact_key_[h] = 1;
-      queue_.push({ev.bound, h, version_[h]});
+      set_flag(h, kExactKey, true);
+      queue_.push({ev.bound, h});
       continue;
     }
     return true;
@@ -445,7 +476,7 @@ void Simplifier::remove_component(uint32_t c, SimplifyResult& result) {
     for (uint32_t k = 0; k < 3; ++k) conn_.vertex_he[conn_.he_vertex[3 * t + k]] = kNone;
   }
   total_bound_ = std::max(total_bound_, with_removed(bound_));
-  result.pm.collapses.push_back({c, kComponentRemoved, {}, total_bound_, texture_bound_});
+  record({.kept = c, .removed = kComponentRemoved, .position = {}, .bound = removed_bound_});
   result.pm.triangles_after.push_back(conn_.alive_triangles);
   if (attrs_.active()) {  // no corner changes
     if (result.pm.corner_begin.empty()) result.pm.corner_begin.push_back(0);
@@ -455,6 +486,10 @@ void Simplifier::remove_component(uint32_t c, SimplifyResult& result) {
 
 SimplifyResult Simplifier::run() {
   SimplifyResult result;
+  // Reserved once (docs/memory.md): a doubling vector holds its records twice while it grows, and
+  // the pages of the reserve that no record reaches are never touched.
+  steps_.steps.reserve(max_steps_);
+  result.pm.triangles_after.reserve(max_steps_ + 1);
   result.pm.triangles_after.push_back(conn_.alive_triangles);
   concurrency_ = static_cast<int>(
       std::min<size_t>(tbb::this_task_arena::max_concurrency(),
@@ -496,8 +531,7 @@ SimplifyResult Simplifier::run() {
       if (cheap_) {
         // Not in bound order: this edge alone is over the limit (until a collapse nearby).
         limited_ = true;
-        cost_[top.h] = std::numeric_limits<double>::infinity();
-        ++version_[top.h];
+        queue_.set_cost(top.h, std::numeric_limits<double>::infinity());
         continue;
       }
       result.stop = StopReason::ErrorLimit;
@@ -506,13 +540,11 @@ SimplifyResult Simplifier::run() {
     if (attrs_.has_uvs() && std::max(texture_bound_, ev.texture_bound) > texture_limit_) {
       // The queue is ordered by the geometric bound, so this edge alone is skipped (until a
       // collapse nearby marks it again) rather than ending the run.
-      cost_[top.h] = std::numeric_limits<double>::infinity();
-      ++version_[top.h];
+      queue_.set_cost(top.h, std::numeric_limits<double>::infinity());
       continue;
     }
-    ++version_[top.h];
     collapse(ev, result);
-    if (result.pm.collapses.size() % kProgressEvery == 0) report_progress();
+    if (steps_.steps.size() % kProgressEvery == 0) report_progress();
   }
   if (queue_.empty() && conn_.alive_triangles <= options_.target_triangles) result.stop = StopReason::TargetTriangles;
   if (research_.heavy_checks) {
@@ -524,19 +556,55 @@ SimplifyResult Simplifier::run() {
   result.texture_bound = texture_bound_;
   result.uv_lipschitz = attrs_.lipschitz();
   result.evaluations = cheap_ ? final_evaluations_ : evaluations_;
-  result.collapses = result.pm.collapses.size();
+  result.collapses = steps_.steps.size();
   return result;
+}
+
+// The records of the steps, with the running maxima as the loop computed them: mapping bound
+// bound_ = max of the collapses' bounds, total = max of bound_ + D(R) (with_removed).
+void expand_steps(const Steps& s, ProgressiveMesh& pm) {
+  pm.collapses.reserve(s.steps.size());
+  double bound = 0, removed = 0, total = 0;
+  for (size_t k = 0; k < s.steps.size(); ++k) {
+    const Step& step = s.steps[k];
+    const double texture = s.texture.empty() ? 0.0 : s.texture[k];
+    const bool removal = step.removed == kComponentRemoved;
+    if (removal)
+      removed = step.bound;
+    else
+      bound = std::max(bound, step.bound);
+    total = std::max(total, removed > 0 ? geom::add_up(bound, removed) : bound);
+    if (removal)
+      pm.collapses.push_back({step.kept, kComponentRemoved, {}, total, texture});
+    else
+      pm.collapses.push_back({step.kept, step.removed, step.position, total, texture, step.bound});
+  }
 }
 
 }  // namespace
 
-SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
-  const SimplifyOptions& options = greedy.user;
+namespace {
+
+// The mesh the loop simplifies: the input without the attributes not asked for, cut into
+// manifold surfaces, and its locked vertices.
+struct Prepared {
+  Mesh mesh;
+  SplitStats split;
+};
+
+// The input without the attributes not asked for (mapping/seams.h: the others constrain the
+// collapses).
+Mesh with_asked_attributes(const Mesh& input, const SimplifyOptions& options) {
   Mesh mesh = input;
-  // Attributes not asked for are dropped (mapping/seams.h: the others constrain the collapses).
   if (!options.keep_uvs) mesh.uvs.clear(), mesh.uv_triangles.clear();
   if (!options.keep_normals) mesh.normals.clear(), mesh.normal_triangles.clear();
   if (!options.keep_colors) mesh.colors.clear(), mesh.color_triangles.clear();
+  return mesh;
+}
+
+Prepared prepare(const Mesh& input, const SimplifyOptions& options) {
+  Prepared p{.mesh = with_asked_attributes(input, options), .split = {}};
+  Mesh& mesh = p.mesh;
   // The paper's split into manifold surfaces (§8); see mesh/split.h. Going beyond it, the
   // junction vertices are locked so that the pieces stay joined there.
   // A face with a repeated vertex is a segment (or a point), not surface: it is dropped. Its
@@ -547,28 +615,68 @@ SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
   for (const Tri& t : mesh.triangles)
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
       on_degenerate[t[0]] = on_degenerate[t[1]] = on_degenerate[t[2]] = 1;
-  SplitStats split = make_manifold(mesh);
-  for (size_t v = 0; v < on_degenerate.size(); ++v) split.junction[v] |= on_degenerate[v];
+  p.split = make_manifold(mesh);
+  for (size_t v = 0; v < on_degenerate.size(); ++v) p.split.junction[v] |= on_degenerate[v];
+  return p;
+}
+
+// The setup's temporaries (split, renumbering, connectivity) are freed by now, but glibc keeps
+// the pages of freed blocks below its mmap threshold (which grows up to 32 MB as large blocks are
+// freed), and the loop's own arrays mostly come from fresh mappings: without this, those pages
+// stay resident through the whole run (docs/memory.md).
+void release_free_memory() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+}
+
+}  // namespace
+
+SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
+  const SimplifyOptions& options = greedy.user;
+  auto p = std::make_unique<Prepared>(prepare(input, options));
+  // Memory (docs/memory.md): the simplifier keeps its own renumbered copy, so the prepared mesh
+  // (the progressive mesh's base) lives through the run only when the split changed it. A split
+  // that changed nothing (a clean manifold input: no triangle dropped, turned or renumbered, no
+  // vertex added) leaves the base the input itself, copied again after the run.
+  const bool split_is_identity =
+      p->mesh.positions.size() == input.positions.size() && p->mesh.triangles == input.triangles;
   // Simplified in Morton order for memory locality, recorded in the caller's (simplify/locality.h).
-  const Renumbering order = spatial_order(mesh);
+  Renumbering order = spatial_order(p->mesh);
   if (options.cancel && options.cancel->load(std::memory_order_relaxed))
     throw Cancelled();  // before the next long step
-  SimplifyResult r;
+  std::unique_ptr<Simplifier> s;
   {
-    // The renumbered copy is a temporary: the simplifier keeps what it needs, and the copy is
-    // freed before the run (it would add 24 bytes per triangle to the peak).
     // Components are labelled on the caller's numbering (removal steps name them so); the
-    // simplifier's triangles follow the renumbering.
-    const std::vector<uint32_t> component = label_components(mesh.triangles, mesh.positions.size(), split.origin);
+    // simplifier's triangles follow the renumbering. The renumbered copy is a temporary.
+    std::vector<uint32_t> component = label_components(p->mesh.triangles, p->mesh.positions.size(), p->split.origin);
     std::vector<uint32_t> renumbered_component(component.size());
     for (size_t t = 0; t < component.size(); ++t) renumbered_component[t] = component[order.tri_old[t]];
-    Simplifier s(renumbered(mesh, order), greedy, renumbered_flags(split.junction, order),
-                 std::move(renumbered_component));
-    r = s.run();
+    component = {};
+    std::vector<uint8_t> locked = renumbered_flags(p->split.junction, order);
+    p->split.junction = {};
+    const Mesh mesh = renumbered(p->mesh, order);
+    if (split_is_identity) p.reset();
+    order.vertex_new = {};  // restore_numbering reads vertex_old, and tri_old for corner updates
+    if (!mesh.has_uvs() && !mesh.has_normals() && !mesh.has_colors()) order.tri_old = {};
+    s = std::make_unique<Simplifier>(mesh, greedy, std::move(locked), std::move(renumbered_component));
   }
+  release_free_memory();
+  SimplifyResult r = s->run();
+  Steps steps = s->take_steps();
+  s.reset();
+  expand_steps(steps, r.pm);
+  steps = {};
   restore_numbering(r.pm, order);
-  r.pm.base = std::move(mesh);
-  r.pm.vertex_origin = std::move(split.origin);
+  order = {};
+  if (split_is_identity) {
+    r.pm.base = with_asked_attributes(input, options);
+    r.pm.vertex_origin.resize(r.pm.base.positions.size());
+    std::iota(r.pm.vertex_origin.begin(), r.pm.vertex_origin.end(), 0u);  // what the split's would be
+  } else {
+    r.pm.base = std::move(p->mesh);
+    r.pm.vertex_origin = std::move(p->split.origin);
+  }
   return r;
 }
 
