@@ -1,7 +1,7 @@
 // One edge collapse's evaluation (mapping/evaluate.h), edge by edge: every edge of a fresh mesh is
 // evaluated once (zero boxes, as before the first collapse), each call timed with steady_clock.
 // Prints per model and per option set: evaluations/second, median / p90 / p99 per evaluation for
-// collapsible, rejected and border-rejected edges apart, the fast paths taken (projection
+// collapsible and rejected edges apart, the fast paths taken (projection
 // direction by average normal or by LP, which 2D candidate won) and the rejection reasons, and
 // the mean bound of the collapsible edges (what an option buys).
 //
@@ -125,7 +125,7 @@ struct Config {
 
 void report(const Fresh& f, const Config& cfg, const Run& r, int repeat, const std::vector<uint8_t>& common) {
   const size_t n = r.samples.size();
-  std::vector<double> ok_ns, rej_ns, border_ns;
+  std::vector<double> ok_ns, rej_ns;
   std::map<Reject, size_t> reasons;
   size_t lp = 0, lp_considered = 0;
   std::map<Candidate, size_t> kinds;
@@ -160,8 +160,8 @@ void report(const Fresh& f, const Config& cfg, const Run& r, int repeat, const s
              r.total_ns * 1e-6, n);
   fmt::print("  {:<26} {:>8}   median      p90      p99\n", "per evaluation", "count");
   fmt::print("  {:<26} {:>8} {}\n", "collapsible", ok_ns.size(), percentiles(ok_ns));
-  fmt::print("  {:<26} {:>8} {}\n", "rejected (not border)", rej_ns.size(), percentiles(rej_ns));
-  fmt::print("  {:<26} {:>8} {}\n", "rejected at a border", border_ns.size(), percentiles(border_ns));
+  // Border edges are evaluated like the rest (§5.4), so they are in both rows.
+  fmt::print("  {:<26} {:>8} {}\n", "rejected", rej_ns.size(), percentiles(rej_ns));
   fmt::print("  projection direction: average normal {} ({:.1f}%), LP {} ({:.1f}%) of {} edges that got that far\n",
              lp_considered - lp, pct(lp_considered - lp, lp_considered), lp, pct(lp, lp_considered), lp_considered);
   fmt::print("  candidate chosen:");
