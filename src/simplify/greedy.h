@@ -2,6 +2,9 @@
 // mesh; simplify() (src/simplify/stored_level.cpp) then picks and extracts the LOD.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "boundlod/research.h"
 #include "boundlod/simplify.h"
 
@@ -14,10 +17,17 @@ struct GreedyOptions {
   // as much (L = SimplifyResult::uv_lipschitz), so that much of max_texture_error is kept free
   // for it. L is known only inside, hence a distance here.
   double uv_rounding = 0;
+  // Per input vertex (empty: none): never collapsed, as the junctions are. The chunk pipeline
+  // locks the vertices a chunk shares with its neighbours so their meshes still join there
+  // (src/chunk/chunk_task.h, docs/chunks.md).
+  std::vector<uint8_t> locked{};
 };
 
 // Fills pm, stop, evaluations, collapses, uv_lipschitz, and (for the whole run) triangles, bound
 // = mapping_bound and texture_bound without any rounding; mesh and steps are left empty.
 SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& options);
+// simplify() with these greedy options (research settings, locked vertices): the loop, then the
+// LOD picked and bounded as stored (src/simplify/stored_level.cpp).
+SimplifyResult simplify_greedy(const Mesh& mesh, GreedyOptions greedy);
 
 }  // namespace boundlod::detail

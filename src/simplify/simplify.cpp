@@ -641,6 +641,10 @@ SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
   // vertex added) leaves the base the input itself, copied again after the run.
   const bool split_is_identity =
       p->mesh.positions.size() == input.positions.size() && p->mesh.triangles == input.triangles;
+  // Locked vertices (the chunk pipeline's borders) join the junctions: never collapsed.
+  if (!greedy.locked.empty())
+    for (size_t v = 0; v < p->split.origin.size(); ++v)
+      if (p->split.origin[v] < greedy.locked.size()) p->split.junction[v] |= greedy.locked[p->split.origin[v]];
   // Simplified in Morton order for memory locality, recorded in the caller's (simplify/locality.h).
   Renumbering order = spatial_order(p->mesh);
   if (options.cancel && options.cancel->load(std::memory_order_relaxed))

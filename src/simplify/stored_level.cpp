@@ -104,19 +104,27 @@ CertifiedLevel search_certified(const ProgressiveMesh& pm, const CertifyTarget& 
 namespace boundlod {
 
 SimplifyResult simplify_with(const Mesh& mesh, const SimplifyOptions& options, const ResearchOptions& research) {
-  detail::GreedyOptions greedy{options, research};
+  return detail::simplify_greedy(mesh, {.user = options, .research = research});
+}
+
+}  // namespace boundlod
+
+namespace boundlod::detail {
+
+SimplifyResult simplify_greedy(const Mesh& mesh, GreedyOptions greedy) {
+  const SimplifyOptions options = greedy.user;
   const bool f32 = options.precision == Precision::Float32;
   if (f32 && options.keep_uvs && std::isfinite(options.max_texture_error)) {
     // The stored texture bound adds the rounding of the positions and, through L, of the UVs
     // (below): the loop keeps room for both. (The difference rounded down: rounded up, the sum
     // could land an ulp over the limit.)
-    const double reserve = detail::float32_rounding_reserve(mesh, options.max_texture_error);
+    const double reserve = float32_rounding_reserve(mesh, options.max_texture_error);
     greedy.user.max_texture_error = std::max(0.0, std::nextafter(options.max_texture_error - reserve, 0.0));
-    greedy.uv_rounding = detail::uv_float32_reserve(mesh);
+    greedy.uv_rounding = uv_float32_reserve(mesh);
   }
   const bool search = options.certify && std::isfinite(options.max_error);
-  if (search) greedy.user.max_error = detail::kCertifySearchFactor * options.max_error;  // then searched back
-  SimplifyResult r = detail::run_greedy(mesh, greedy);
+  if (search) greedy.user.max_error = kCertifySearchFactor * options.max_error;  // then searched back
+  SimplifyResult r = run_greedy(mesh, greedy);
   // The loop stopped at the limit for the mapping bound alone; storing adds the rounding, so
   // the LOD may be a few collapses before the loop's end.
   Level level = extract_level(r.pm, {.max_error = options.max_error,
@@ -134,6 +142,10 @@ SimplifyResult simplify_with(const Mesh& mesh, const SimplifyOptions& options, c
   r.mesh = std::move(level.mesh);
   return r;
 }
+
+}  // namespace boundlod::detail
+
+namespace boundlod {
 
 SimplifyResult simplify(const Mesh& mesh, const SimplifyOptions& options) { return simplify_with(mesh, options, {}); }
 

@@ -1,0 +1,227 @@
+// run_chunk_task: join → simplify with locks → extract with global ids → write.
+#include "chunk/chunk_task.h"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "boundlod/error.h"
+#include "boundlod/io.h"
+#include "boundlod/simplify.h"
+#include "io/readers.h"
+#include "mesh/index.h"
+#include "simplify/greedy.h"
+
+namespace boundlod::detail {
+namespace {
+
+// The LOD after `steps` collapses, resolved as extract_steps does (progressive.cpp: collapse
+// chains, junction copies welded back by vertex_origin, removed components dropped, vertices in
+// order of first use), with each vertex's global id: the input vertex it still is. A kept vertex
+// that moved keeps its id; it was never locked, so no neighbour holds that id.
+Chunk extract_chunk(const ProgressiveMesh& pm, size_t steps, const std::vector<uint32_t>& global_of_input) {
+  steps = std::min(steps, pm.collapses.size());
+  std::vector<uint32_t> parent(pm.base.positions.size());
+  std::vector<Vec3> pos = pm.base.positions;
+  for (uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
+  std::vector<uint8_t> gone;
+  std::vector<uint32_t> component;
+  for (size_t k = 0; k < steps; ++k) {
+    const CollapseRecord& c = pm.collapses[k];
+    if (is_removal(c)) {
+      if (gone.empty()) {
+        component = triangle_components(pm);
+        gone.resize(*std::max_element(component.begin(), component.end()) + 1, 0);
+      }
+      if (c.kept < gone.size()) gone[c.kept] = 1;
+      continue;
+    }
+    parent[c.removed] = c.kept;
+    pos[c.kept] = c.position;
+  }
+  auto find = [&](uint32_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return pm.vertex_origin.empty() ? v : pm.vertex_origin[v];
+  };
+  Chunk out;
+  std::vector<uint32_t> remap(pm.base.positions.size(), kNone);
+  for (size_t ti = 0; ti < pm.base.triangles.size(); ++ti) {
+    if (!gone.empty() && gone[component[ti]]) continue;
+    const Tri& t = pm.base.triangles[ti];
+    Tri r{find(t[0]), find(t[1]), find(t[2])};
+    if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) continue;
+    for (uint32_t& v : r) {
+      if (remap[v] == kNone) {
+        remap[v] = static_cast<uint32_t>(out.positions.size());
+        out.positions.push_back(pos[v]);
+        out.global_ids.push_back(global_of_input[v]);
+      }
+      v = remap[v];
+    }
+    out.triangles.push_back(r);
+  }
+  return out;
+}
+
+// Renumbers a chunk so that local order is global order (the chunk file's rule).
+Chunk in_global_order(Chunk c) {
+  std::vector<uint32_t> order(c.positions.size());
+  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return c.global_ids[a] < c.global_ids[b]; });
+  std::vector<uint32_t> local(order.size());
+  Chunk out;
+  for (uint32_t i = 0; i < order.size(); ++i) {
+    local[order[i]] = i;
+    out.positions.push_back(c.positions[order[i]]);
+    out.global_ids.push_back(c.global_ids[order[i]]);
+  }
+  for (const Tri& t : c.triangles) out.triangles.push_back({local[t[0]], local[t[1]], local[t[2]]});
+  return out;
+}
+
+Mesh mesh_of(const Chunk& c) {
+  Mesh m;
+  m.positions = c.positions;
+  m.triangles = c.triangles;
+  return m;
+}
+
+// nlohmann writes infinity as null.
+double bound_of(const nlohmann::json& j) {
+  return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
+}
+
+std::string slurp(const std::filesystem::path& file) { return load_source(file).bytes; }
+
+}  // namespace
+
+Chunk join_chunks(const std::vector<Chunk>& parts) {
+  std::vector<uint32_t> ids;
+  for (const Chunk& c : parts) ids.insert(ids.end(), c.global_ids.begin(), c.global_ids.end());
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  Chunk out;
+  out.global_ids = ids;
+  out.positions.resize(ids.size());
+  for (const Chunk& c : parts) {
+    std::vector<uint32_t> local(c.global_ids.size());
+    for (size_t i = 0; i < c.global_ids.size(); ++i) {
+      local[i] = static_cast<uint32_t>(std::lower_bound(ids.begin(), ids.end(), c.global_ids[i]) - ids.begin());
+      out.positions[local[i]] = c.positions[i];  // a shared (locked) vertex has one position everywhere
+    }
+    for (const Tri& t : c.triangles) out.triangles.push_back({local[t[0]], local[t[1]], local[t[2]]});
+  }
+  return out;
+}
+
+ChunkTaskRecord run_chunk_task(const ChunkTask& task) {
+  std::vector<Chunk> parts;
+  for (const auto& file : task.inputs) parts.push_back(read_chunk_file(file));
+  const Chunk joined = join_chunks(parts);
+  parts.clear();
+  GreedyOptions greedy{.user = {.target_triangles = task.target_triangles,
+                                .max_error = task.max_error,
+                                .precision = Precision::Float64,  // chunk files keep float64
+                                .certify = task.certify,
+                                .keep_components = task.keep_components},
+                       .research = {}};
+  greedy.locked.assign(joined.positions.size(), 0);
+  ChunkTaskRecord rec{.input_triangles = joined.triangles.size(), .input_vertices = joined.positions.size()};
+  for (uint32_t g : task.locked) {
+    const auto it = std::lower_bound(joined.global_ids.begin(), joined.global_ids.end(), g);
+    if (it != joined.global_ids.end() && *it == g)
+      greedy.locked[it - joined.global_ids.begin()] = 1, ++rec.locked_vertices;
+  }
+  const SimplifyResult r = simplify_greedy(mesh_of(joined), greedy);
+  Chunk out = extract_chunk(r.pm, r.steps, joined.global_ids);
+  // The level simplify_greedy bounded (and certified) is this very geometry: checked, not assumed.
+  if (out.positions != r.mesh.positions || out.triangles != r.mesh.triangles)
+    throw std::logic_error("chunk task: the extracted chunk differs from the bounded level");
+  out = in_global_order(std::move(out));
+  rec.triangles = out.triangles.size();
+  rec.vertices = out.positions.size();
+  rec.collapses = r.steps;
+  rec.bound = r.bound;
+  rec.mapping_bound = r.mapping_bound;
+  rec.certified_bound = r.certified_bound;
+  rec.source = r.steps == 0 ? "none" : r.certified_bound <= r.mapping_bound ? "certified" : "mapping";
+  rec.stop = stop_reason_name(r.stop);
+  write_file_atomically(task.output, encode_chunk(out));
+  write_file_atomically(task.record, record_json(rec));
+  return rec;
+}
+
+std::string record_json(const ChunkTaskRecord& r) {
+  const nlohmann::ordered_json j{
+      {"input_triangles", r.input_triangles},
+      {"input_vertices", r.input_vertices},
+      {"locked_vertices", r.locked_vertices},
+      {"triangles", r.triangles},
+      {"vertices", r.vertices},
+      {"collapses", r.collapses},
+      {"bound", r.bound},
+      {"mapping_bound", r.mapping_bound},
+      {"certified_bound", r.certified_bound},
+      {"source", r.source},
+      {"stop", r.stop},
+  };
+  return j.dump(1) + "\n";
+}
+
+ChunkTaskRecord read_record_file(const std::filesystem::path& file) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(slurp(file));
+    return {.input_triangles = j.at("input_triangles").get<uint64_t>(),
+            .input_vertices = j.at("input_vertices").get<uint64_t>(),
+            .locked_vertices = j.at("locked_vertices").get<uint64_t>(),
+            .triangles = j.at("triangles").get<uint64_t>(),
+            .vertices = j.at("vertices").get<uint64_t>(),
+            .collapses = j.at("collapses").get<uint64_t>(),
+            .bound = bound_of(j.at("bound")),
+            .mapping_bound = bound_of(j.at("mapping_bound")),
+            .certified_bound = bound_of(j.at("certified_bound")),
+            .source = j.at("source").get<std::string>(),
+            .stop = j.at("stop").get<std::string>()};
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string(), "", std::string("not a chunk task record: ") + e.what());
+  }
+}
+
+std::string task_json(const ChunkTask& t) {
+  nlohmann::ordered_json inputs = nlohmann::ordered_json::array();
+  for (const auto& p : t.inputs) inputs.push_back(p.string());
+  const nlohmann::ordered_json j{
+      {"inputs", inputs},
+      {"locked", t.locked},
+      {"output", t.output.string()},
+      {"record", t.record.string()},
+      {"target_triangles", t.target_triangles},
+      {"max_error", t.max_error},
+      {"certify", t.certify},
+      {"keep_components", t.keep_components},
+  };
+  return j.dump(1) + "\n";
+}
+
+ChunkTask read_task_file(const std::filesystem::path& file) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(slurp(file));
+    ChunkTask t;
+    for (const auto& p : j.at("inputs")) t.inputs.emplace_back(p.get<std::string>());
+    t.locked = j.at("locked").get<std::vector<uint32_t>>();
+    if (!std::is_sorted(t.locked.begin(), t.locked.end()))
+      throw InputError(file.string(), "locked", "the locked ids are not ascending");
+    t.output = j.at("output").get<std::string>();
+    t.record = j.at("record").get<std::string>();
+    t.target_triangles = j.at("target_triangles").get<uint32_t>();
+    t.max_error = bound_of(j.at("max_error"));
+    t.certify = j.at("certify").get<bool>();
+    t.keep_components = j.at("keep_components").get<bool>();
+    return t;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string(), "", std::string("not a chunk task: ") + e.what());
+  }
+}
+
+}  // namespace boundlod::detail

@@ -1,0 +1,199 @@
+// The chunk pipeline: one task with its border locked, then the whole pipeline, each bound checked
+// against the independent referee (measure.h, dense sampling) on every level it reports, and the
+// work asserted beside it (collapses, triangles reached, passes).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "boundlod/generate.h"
+#include "boundlod/measure.h"
+#include "chunk/chunk_file.h"
+#include "chunk/chunk_task.h"
+#include "chunk/chunker.h"
+#include "chunk/pipeline.h"
+#include "chunk_test_util.h"
+#include "geom/round_up.h"
+
+namespace boundlod::test {
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Mesh mesh_of(const detail::Chunk& c) {
+  Mesh m;
+  m.positions = c.positions;
+  m.triangles = c.triangles;
+  return m;
+}
+
+// The referee with enough samples for meshes of a few thousand triangles, less its own rounding
+// (it measures about 1e-16 between a mesh and itself): 1e-12 of the bbox diagonal.
+double referee(const Mesh& a, const Mesh& b) {
+  const HausdorffResult h = measure_hausdorff(a, b, {.sampling = {.samples = 200'000, .seed = 7}});
+  return std::max(0.0, h.hausdorff - 1e-12 * h.bbox_diagonal);
+}
+
+// A torus (2·n² triangles) written as binary PLY and cut into chunks of at most `cap` triangles.
+std::filesystem::path chunked_torus(const std::filesystem::path& dir, int n, uint64_t cap, Mesh* mesh = nullptr) {
+  const Mesh m = make_wrinkled_torus(n);
+  const auto input = write_variant(dir, "torus", m.positions, faces_of(m), Variant::PlyLittle);
+  detail::chunk_mesh_file(input, dir / "chunks", {.memory_budget = 0, .max_chunk_triangles = cap});
+  if (mesh) *mesh = m;
+  return dir / "chunks";
+}
+
+// All chunk files of a folder's pass joined (the mesh that pass produced).
+Mesh pass_mesh(const std::filesystem::path& pass_dir) {
+  std::vector<detail::Chunk> parts;
+  for (int g = 0;; ++g) {
+    char name[32];
+    std::snprintf(name, sizeof name, "group_%06d.bin", g);
+    if (!std::filesystem::exists(pass_dir / name)) break;
+    parts.push_back(detail::read_chunk_file(pass_dir / name));
+  }
+  return mesh_of(detail::join_chunks(parts));
+}
+
+TEST(ChunkTask, LockedBorderStaysAndTheBoundHolds) {
+  const std::filesystem::path dir = temp_dir();
+  const auto chunks = chunked_torus(dir, 40, 800);
+  const detail::Chunk in = detail::read_chunk_file(chunks / "chunk_000000.bin");
+  // Lock every third vertex of the chunk (an external set, as the pipeline's border).
+  std::vector<uint32_t> locked;
+  for (size_t i = 0; i < in.global_ids.size(); i += 10) locked.push_back(in.global_ids[i]);
+  const detail::ChunkTaskRecord rec = detail::run_chunk_task({.inputs = {chunks / "chunk_000000.bin"},
+                                                              .locked = locked,
+                                                              .output = dir / "out.bin",
+                                                              .record = dir / "out.json",
+                                                              .target_triangles = 0,
+                                                              .max_error = 0.01,
+                                                              .certify = true,
+                                                              .keep_components = true});
+  const detail::Chunk out = detail::read_chunk_file(dir / "out.bin");
+  EXPECT_GT(rec.collapses, 20u);
+  EXPECT_LT(out.triangles.size(), in.triangles.size());
+  EXPECT_EQ(rec.locked_vertices, locked.size());
+  EXPECT_EQ(rec.triangles, out.triangles.size());
+  // Every locked vertex survives, with its global id and its position bit for bit.
+  for (uint32_t g : locked) {
+    const auto it = std::lower_bound(out.global_ids.begin(), out.global_ids.end(), g);
+    ASSERT_TRUE(it != out.global_ids.end() && *it == g) << g;
+    const auto at = std::lower_bound(in.global_ids.begin(), in.global_ids.end(), g) - in.global_ids.begin();
+    EXPECT_EQ(out.positions[it - out.global_ids.begin()], in.positions[at]);
+  }
+  EXPECT_TRUE(std::is_sorted(out.global_ids.begin(), out.global_ids.end()));
+  EXPECT_LE(rec.bound, 0.01);
+  EXPECT_LE(referee(mesh_of(in), mesh_of(out)), rec.bound);
+  // The record file says the same.
+  const detail::ChunkTaskRecord again = detail::read_record_file(dir / "out.json");
+  EXPECT_EQ(again.bound, rec.bound);
+  EXPECT_EQ(again.collapses, rec.collapses);
+}
+
+TEST(ChunkTask, TaskFileRoundTrips) {
+  const detail::ChunkTask t{.inputs = {"a.bin", "b.bin"},
+                            .locked = {1, 5, 9},
+                            .output = "o.bin",
+                            .record = "o.json",
+                            .target_triangles = 12,
+                            .max_error = 0.25,
+                            .certify = false,
+                            .keep_components = true};
+  const std::filesystem::path dir = temp_dir();
+  const auto file = write_file(dir, "task.json", detail::task_json(t));
+  const detail::ChunkTask u = detail::read_task_file(file);
+  EXPECT_EQ(detail::task_json(u), detail::task_json(t));
+  EXPECT_EQ(u.locked, t.locked);
+  EXPECT_EQ(u.max_error, 0.25);
+}
+
+// The bound at every level: each pass against its own input, the running sum against the original.
+void expect_bounds_hold(const std::filesystem::path& work, const detail::PipelineReport& r, const Mesh& original) {
+  Mesh before = original;
+  double sum = 0;
+  for (const auto& pass : r.passes) {
+    char name[16];
+    std::snprintf(name, sizeof name, "pass_%02u", pass.level);
+    const Mesh after = pass_mesh(work / name);
+    EXPECT_EQ(after.triangles.size(), pass.triangles_out);
+    EXPECT_LE(referee(before, after), pass.bound) << "pass " << pass.level;
+    sum += pass.bound;
+    EXPECT_LE(referee(original, after), sum * (1 + 1e-12)) << "after pass " << pass.level;
+    before = after;
+  }
+  EXPECT_LE(referee(original, r.mesh), r.bound);
+}
+
+TEST(ChunkPipeline, TriangleTargetReachedAndTheBoundHoldsOnEveryPass) {
+  const std::filesystem::path dir = temp_dir();
+  Mesh original;
+  const auto chunks = chunked_torus(dir, 50, 600, &original);  // 5,000 triangles, ≥ 9 chunks
+  const uint32_t target = 500;
+  const detail::PipelineReport r =
+      detail::run_pipeline(chunks, dir / "work", {.target_triangles = target, .threads = 2});
+  ASSERT_GT(r.passes.size(), 1u);
+  EXPECT_GT(r.passes.front().groups.size(), 4u);
+  EXPECT_EQ(r.passes.back().groups.size(), 1u);
+  EXPECT_LE(r.mesh.triangles.size(), target);
+  EXPECT_GE(r.mesh.triangles.size(), target - 4);
+  for (const auto& pass : r.passes) {
+    uint64_t collapses = 0;
+    for (const auto& g : pass.groups) collapses += g.record.collapses;
+    EXPECT_GT(collapses, 0u) << "pass " << pass.level;
+  }
+  // Pass 0 locked its borders: some locked vertices in every group, none in the last pass.
+  for (const auto& g : r.passes.front().groups) EXPECT_GT(g.record.locked_vertices, 0u);
+  EXPECT_EQ(r.passes.back().groups.front().record.locked_vertices, 0u);
+  EXPECT_GT(r.composed_bound, 0);
+  EXPECT_LE(r.bound, geom::add_up(r.composed_bound, r.rounding));
+  expect_bounds_hold(dir / "work", r, original);
+}
+
+TEST(ChunkPipeline, ErrorLimitSharedAmongPassesAndKept) {
+  const std::filesystem::path dir = temp_dir();
+  Mesh original;
+  const auto chunks = chunked_torus(dir, 50, 600, &original);
+  const double limit = 0.03;
+  const detail::PipelineReport r = detail::run_pipeline(chunks, dir / "work", {.max_error = limit, .threads = 2});
+  ASSERT_GT(r.passes.size(), 1u);
+  EXPECT_LE(r.bound, limit);
+  EXPECT_LT(r.mesh.triangles.size(), original.triangles.size() * 7 / 10);  // work was done
+  double spent = 0;
+  for (const auto& pass : r.passes) {
+    for (const auto& g : pass.groups) EXPECT_LE(g.record.bound, g.max_error);
+    spent += pass.bound;
+  }
+  EXPECT_LE(spent, limit);
+  expect_bounds_hold(dir / "work", r, original);
+}
+
+TEST(ChunkPipeline, SameFilesWhateverTheThreadCount) {
+  const std::filesystem::path dir = temp_dir();
+  const auto chunks = chunked_torus(dir, 40, 500);
+  const detail::PipelineReport one = detail::run_pipeline(chunks, dir / "one", {.target_triangles = 300, .threads = 1});
+  const detail::PipelineReport two = detail::run_pipeline(chunks, dir / "two", {.target_triangles = 300, .threads = 2});
+  ASSERT_GT(one.passes.size(), 1u);
+  EXPECT_EQ(detail::pipeline_json(one), detail::pipeline_json(two));
+  EXPECT_EQ(one.mesh.positions, two.mesh.positions);
+  EXPECT_EQ(one.mesh.triangles, two.mesh.triangles);
+  size_t files = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir / "one")) {
+    if (!e.is_regular_file()) continue;
+    const auto rel = std::filesystem::relative(e.path(), dir / "one");
+    if (rel.extension() == ".bin") {
+      EXPECT_EQ(slurp(e.path()), slurp(dir / "two" / rel)) << rel;
+      ++files;
+    }
+  }
+  EXPECT_GT(files, 4u);
+}
+
+}  // namespace
+}  // namespace boundlod::test
