@@ -32,6 +32,7 @@ struct Manifest {
   Cell grid{1, 1, 1};
   Vec3 lo, hi;
   uint64_t total = 0;
+  uint64_t cap = 0;  // triangles one chunk may hold in core
 };
 
 Manifest read_manifest(const std::filesystem::path& dir) {
@@ -42,6 +43,7 @@ Manifest read_manifest(const std::filesystem::path& dir) {
     Manifest m;
     m.grid = j.at("grid").get<Cell>();
     m.total = j.at("triangles").get<uint64_t>();
+    m.cap = j.at("max_chunk_triangles").get<uint64_t>();
     const auto lo = j.at("bbox_min").get<std::array<double, 3>>(), hi = j.at("bbox_max").get<std::array<double, 3>>();
     m.lo = {lo[0], lo[1], lo[2]}, m.hi = {hi[0], hi[1], hi[2]};
     for (const auto& c : j.at("chunks")) {
@@ -156,6 +158,22 @@ struct PassContext {
   double spent;      // Σ of the earlier passes' bounds
 };
 
+// A group's triangle target. Before the last pass, only as far as the next merge needs to fit in
+// core (the cap shared by the `siblings` it joins), never below its share of the final target:
+// the rest is left to later passes, whose groups are larger and whose borders are freer, so more
+// of the choice is made in one bound order, as in core (docs/chunks.md, measured). The last pass:
+// the final target. 0: no target (an error limit alone).
+uint32_t group_target(const PassContext& cx, uint32_t k, uint64_t held, uint64_t total, uint32_t siblings) {
+  const uint64_t target = cx.options.target_triangles;
+  double share = 0;
+  if (target > 0 && total > 0)
+    share =
+        std::max(1.0, std::floor(static_cast<double>(target) * static_cast<double>(held) / static_cast<double>(total)));
+  if (k == cx.last || siblings == 0) return static_cast<uint32_t>(share);
+  const double fits = std::max<double>(1, static_cast<double>(cx.manifest.cap / siblings));
+  return static_cast<uint32_t>(std::min<double>(std::max(share, fits), std::numeric_limits<uint32_t>::max()));
+}
+
 // Pass k's tasks, in group order: inputs, locks, limits (a triangle target shared by the
 // triangles each group holds). Each is written as task_N.json too, for other schedulers.
 std::vector<ChunkTask> plan_tasks(const PassContext& cx, uint32_t k, const std::vector<Group>& groups,
@@ -166,6 +184,11 @@ std::vector<ChunkTask> plan_tasks(const PassContext& cx, uint32_t k, const std::
   if (ec) throw InputError(dir.string(), "", "cannot create the folder: " + ec.message());
   uint64_t total = 0;
   for (uint64_t t : prev.triangles) total += t;
+  // Per group: how many groups of this pass join it in the next (cell >> 1).
+  std::map<Cell, uint32_t> parents;
+  for (const Group& g : groups) ++parents[Cell{g.cell[0] >> 1, g.cell[1] >> 1, g.cell[2] >> 1}];
+  std::vector<uint32_t> siblings;
+  for (const Group& g : groups) siblings.push_back(parents[Cell{g.cell[0] >> 1, g.cell[1] >> 1, g.cell[2] >> 1}]);
   std::vector<ChunkTask> tasks;
   for (uint32_t g = 0; g < groups.size(); ++g) {
     ChunkTask t{.inputs = {},
@@ -181,10 +204,7 @@ std::vector<ChunkTask> plan_tasks(const PassContext& cx, uint32_t k, const std::
     for (size_t p = 0; p < prev.files.size(); ++p)
       if (std::includes(groups[g].chunks.begin(), groups[g].chunks.end(), prev.chunks[p].begin(), prev.chunks[p].end()))
         t.inputs.push_back(prev.files[p]), held += prev.triangles[p];
-    const uint64_t target = cx.options.target_triangles;
-    if (target > 0 && total > 0)
-      t.target_triangles = static_cast<uint32_t>(std::max(
-          1.0, std::floor(static_cast<double>(target) * static_cast<double>(held) / static_cast<double>(total))));
+    t.target_triangles = group_target(cx, k, held, total, k < cx.last ? siblings[g] : 0);
     write_file_atomically(dir / fmt::format("task_{:06}.json", g), task_json(t));
     tasks.push_back(std::move(t));
   }

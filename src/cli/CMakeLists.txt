@@ -3,6 +3,7 @@ target_sources(boundlod_cli PRIVATE
   cmd_demo.cpp
   error_option.cpp
   cmd_simplify.cpp
+  chunked_simplify.cpp
   attribute_options.cpp
   simplify_report.cpp
   cmd_info.cpp

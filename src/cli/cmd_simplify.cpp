@@ -6,13 +6,17 @@
 #include <cmath>
 #include <string>
 
+#include <unistd.h>
+
 #include "boundlod/error.h"
 #include "boundlod/io.h"
 #include "boundlod/research.h"
 #include "boundlod/simplify.h"
 #include "boundlod/stats.h"
+#include "chunk/chunker.h"
 #include "cli/attribute_options.h"
 #include "cli/bound_text.h"
+#include "cli/chunked_simplify.h"
 #include "cli/commands.h"
 #include "cli/error_option.h"
 #include "cli/number_options.h"
@@ -32,7 +36,38 @@ struct SimplifyArgs {
   bool json = false, box_height = false, weld_parts = false, keep_components = false, no_certify = false;
   AttributeArgs attributes;
   int threads = 0;
+  std::string memory;
+  uint64_t chunk_triangles = 0;
 };
+
+// The budget: --memory, else the machine's physical memory.
+uint64_t memory_budget(const SimplifyArgs& args) {
+  if (!args.memory.empty()) return parse_memory(args.memory, "--memory");
+  return static_cast<uint64_t>(::sysconf(_SC_PHYS_PAGES)) * static_cast<uint64_t>(::sysconf(_SC_PAGESIZE));
+}
+
+// The chunk pipeline when forced, or when the input's triangles do not fit the budget in core
+// (kSimplifyBytesPerTriangle each, the model the chunker sizes chunks by).
+bool run_chunked_if_needed(const SimplifyArgs& args) {
+  const uint64_t budget = memory_budget(args);
+  if (args.chunk_triangles == 0 && listed_faces(args.input) <= budget / detail::kSimplifyBytesPerTriangle) return false;
+  if (!args.attributes.uv_error.empty() || args.weld_parts)
+    throw UsageError(
+        "simplify: the chunked path (input over --memory, or --chunk-triangles) keeps positions only: "
+        "no --uv-error or --weld-parts");
+  run_chunked({.input = args.input,
+               .output = args.output,
+               .error = args.error,
+               .triangles = args.triangles,
+               .ratio = args.ratio,
+               .json = args.json,
+               .keep_components = args.keep_components,
+               .no_certify = args.no_certify,
+               .threads = args.threads,
+               .memory = budget,
+               .chunk_triangles = args.chunk_triangles});
+  return true;
+}
 
 void run(const SimplifyArgs& args) {
   Scene scene = read_surface(args.input);
@@ -102,6 +137,12 @@ void add_simplify_command(CLI::App& app, Context& ctx) {
                 "Keep every connected component and part (by default one may vanish once the bound covers it)");
   cmd->add_flag("--weld-parts", args.weld_parts, "Merge parts that share vertex positions into one surface first");
   add_threads_option(cmd, args.threads);
+  cmd->add_option("--memory", args.memory,
+                  "Memory budget (4GiB, 512MiB; default: the machine's): an input whose triangles do not fit it "
+                  "in core (284 bytes each) is simplified in spatial chunks (docs/chunks.md)");
+  cmd->add_option("--chunk-triangles", args.chunk_triangles,
+                  "Force the chunked path with at most N triangles per chunk (tests, benchmarks)")
+      ->check(whole_in(1, std::numeric_limits<uint32_t>::max()));
   cmd->add_flag("--json", args.json, "Print one JSON object");
   cmd->callback([&ctx] {
     if (!args.triangles && args.ratio <= 0 && args.error.empty() && args.attributes.uv_error.empty())
@@ -109,7 +150,7 @@ void add_simplify_command(CLI::App& app, Context& ctx) {
     require_extension(args.output, {".obj", ".ply"}, "simplify -o");
     check_outputs_are_new({args.input}, {args.output});
     const ThreadLimit limit(args.threads);  // simplify_scene limits itself; this covers the rest
-    run(args);
+    if (!run_chunked_if_needed(args)) run(args);
     ctx.exit_code = 0;
   });
 }
