@@ -3,4 +3,5 @@ target_sources(boundlod_tests PRIVATE
   chunk_test.cpp
   stream_info_test.cpp
   pipeline_test.cpp
+  chunked_cli_test.cpp
 )
