@@ -12,6 +12,7 @@
 #include "io/readers.h"
 #include "mesh/index.h"
 #include "simplify/greedy.h"
+#include "simplify/precision.h"
 
 namespace boundlod::detail {
 namespace {
@@ -62,6 +63,18 @@ Chunk extract_chunk(const ProgressiveMesh& pm, size_t steps, const std::vector<u
     out.triangles.push_back(r);
   }
   return out;
+}
+
+// (triangles, mapping bound) after every stride-th step and the last: a pass's error threshold is
+// picked from these (pipeline.cpp).
+std::vector<std::pair<uint64_t, double>> curve_of(const ProgressiveMesh& pm, size_t steps) {
+  std::vector<std::pair<uint64_t, double>> curve{{pm.triangles_after[0], 0.0}};
+  const size_t stride = std::max<size_t>(1, steps / 2048);
+  for (size_t k = stride; k < steps + stride; k += stride) {
+    const size_t at = std::min(k, steps);
+    curve.emplace_back(pm.triangles_after[at], bound_after(pm, at));
+  }
+  return curve;
 }
 
 // Renumbers a chunk so that local order is global order (the chunk file's rule).
@@ -123,7 +136,7 @@ ChunkTaskRecord run_chunk_task(const ChunkTask& task) {
   GreedyOptions greedy{.user = {.target_triangles = task.target_triangles,
                                 .max_error = task.max_error,
                                 .precision = Precision::Float64,  // chunk files keep float64
-                                .certify = task.certify,
+                                .certify = task.certify && task.search && !task.probe,
                                 .keep_components = task.keep_components},
                        .research = {}};
   greedy.locked.assign(joined.positions.size(), 0);
@@ -133,7 +146,19 @@ ChunkTaskRecord run_chunk_task(const ChunkTask& task) {
     if (it != joined.global_ids.end() && *it == g)
       greedy.locked[it - joined.global_ids.begin()] = 1, ++rec.locked_vertices;
   }
-  const SimplifyResult r = simplify_greedy(mesh_of(joined), greedy);
+  SimplifyResult r = simplify_greedy(mesh_of(joined), greedy);
+  rec.stop = stop_reason_name(r.stop);
+  if (task.probe) {
+    rec.curve = curve_of(r.pm, r.steps);
+    rec.triangles = r.triangles, rec.collapses = r.steps, rec.bound = rec.mapping_bound = r.mapping_bound;
+    rec.source = "probe";
+    write_file_atomically(task.record, record_json(rec));
+    return rec;
+  }
+  if (task.certify && !greedy.user.certify && r.steps > 0) {  // the level reached, certified as it is
+    r.certified_bound = certified_upper(r.mesh, r.pm.base, stored_triangle_bounds(r.pm, r.steps, 0));
+    r.bound = std::min(r.bound, r.certified_bound);
+  }
   Chunk out = extract_chunk(r.pm, r.steps, joined.global_ids);
   // The level simplify_greedy bounded (and certified) is this very geometry: checked, not assumed.
   if (out.positions != r.mesh.positions || out.triangles != r.mesh.triangles)
@@ -146,7 +171,6 @@ ChunkTaskRecord run_chunk_task(const ChunkTask& task) {
   rec.mapping_bound = r.mapping_bound;
   rec.certified_bound = r.certified_bound;
   rec.source = r.steps == 0 ? "none" : r.certified_bound <= r.mapping_bound ? "certified" : "mapping";
-  rec.stop = stop_reason_name(r.stop);
   write_file_atomically(task.output, encode_chunk(out));
   write_file_atomically(task.record, record_json(rec));
   return rec;
@@ -166,7 +190,10 @@ std::string record_json(const ChunkTaskRecord& r) {
       {"source", r.source},
       {"stop", r.stop},
   };
-  return j.dump(1) + "\n";
+  if (r.curve.empty()) return j.dump(1) + "\n";
+  nlohmann::ordered_json with_curve = j;
+  with_curve["curve"] = r.curve;
+  return with_curve.dump(1) + "\n";
 }
 
 ChunkTaskRecord read_record_file(const std::filesystem::path& file) {
@@ -182,7 +209,9 @@ ChunkTaskRecord read_record_file(const std::filesystem::path& file) {
             .mapping_bound = bound_of(j.at("mapping_bound")),
             .certified_bound = bound_of(j.at("certified_bound")),
             .source = j.at("source").get<std::string>(),
-            .stop = j.at("stop").get<std::string>()};
+            .stop = j.at("stop").get<std::string>(),
+            .curve = j.contains("curve") ? j.at("curve").get<std::vector<std::pair<uint64_t, double>>>()
+                                         : std::vector<std::pair<uint64_t, double>>{}};
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file.string(), "", std::string("not a chunk task record: ") + e.what());
   }
@@ -199,7 +228,9 @@ std::string task_json(const ChunkTask& t) {
       {"target_triangles", t.target_triangles},
       {"max_error", t.max_error},
       {"certify", t.certify},
+      {"search", t.search},
       {"keep_components", t.keep_components},
+      {"probe", t.probe},
   };
   return j.dump(1) + "\n";
 }
@@ -217,7 +248,9 @@ ChunkTask read_task_file(const std::filesystem::path& file) {
     t.target_triangles = j.at("target_triangles").get<uint32_t>();
     t.max_error = bound_of(j.at("max_error"));
     t.certify = j.at("certify").get<bool>();
+    t.search = j.at("search").get<bool>();
     t.keep_components = j.at("keep_components").get<bool>();
+    t.probe = j.at("probe").get<bool>();
     return t;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file.string(), "", std::string("not a chunk task: ") + e.what());

@@ -27,7 +27,14 @@ struct ChunkTask {
   uint32_t target_triangles = 0;
   double max_error = std::numeric_limits<double>::infinity();  // of this task's own bound
   bool certify = true;          // bound = min(mapping bound, certified distance to the joined input)
+  // With certify and a finite max_error: the coarsest level certified within it (the one call's
+  // --error search, past where the mapping bound stops). False: the level the mapping bound
+  // reaches, certified as it is (a pass that picks its error threshold from the probes' curves).
+  bool search = true;
   bool keep_components = true;  // a component cut by a chunk border is no component of the model
+  // Only the curve: the run's mapping bound against its triangles (the record's `curve`), no
+  // chunk file and no certification. The pipeline picks one error threshold for a pass from them.
+  bool probe = false;
 };
 
 // What the record file holds. `bound` is a proven upper bound of the two-sided Hausdorff distance
@@ -40,6 +47,9 @@ struct ChunkTaskRecord {
   double certified_bound = std::numeric_limits<double>::infinity();
   std::string source{};  // "mapping" or "certified": which proof gave `bound` ("none": no collapse)
   std::string stop{};    // simplify.h stop_reason_name
+  // A probe's: (triangles, mapping bound) after sampled steps of the run, both monotone, from
+  // (input_triangles, 0) to the run's end (at most ~2,000 points).
+  std::vector<std::pair<uint64_t, double>> curve{};
 };
 
 // The chunks joined: vertices by global id (ascending, each once), triangles in input order.

@@ -158,66 +158,117 @@ struct PassContext {
   double spent;      // Σ of the earlier passes' bounds
 };
 
-// A group's triangle target. Before the last pass, only as far as the next merge needs to fit in
-// core (the cap shared by the `siblings` it joins), never below its share of the final target:
-// the rest is left to later passes, whose groups are larger and whose borders are freer, so more
-// of the choice is made in one bound order, as in core (docs/chunks.md, measured). The last pass:
-// the final target. 0: no target (an error limit alone).
-uint32_t group_target(const PassContext& cx, uint32_t k, uint64_t held, uint64_t total, uint32_t siblings) {
-  const uint64_t target = cx.options.target_triangles;
-  double share = 0;
-  if (target > 0 && total > 0)
-    share =
-        std::max(1.0, std::floor(static_cast<double>(target) * static_cast<double>(held) / static_cast<double>(total)));
-  if (k == cx.last || siblings == 0) return static_cast<uint32_t>(share);
-  const double fits = std::max<double>(1, static_cast<double>(cx.manifest.cap / siblings));
-  return static_cast<uint32_t>(std::min<double>(std::max(share, fits), std::numeric_limits<uint32_t>::max()));
+// What one group of the pass may keep at most: what the next merge can hold in core, shared by
+// the `siblings` that join there (the memory budget's cap, kSimplifyBytesPerTriangle each).
+uint64_t core_cap(const PipelineOptions& o) {
+  return std::max<uint64_t>(1, o.core_triangles ? o.core_triangles : o.memory_budget / kSimplifyBytesPerTriangle);
+}
+uint32_t fits_in_core(const PassContext& cx, uint32_t siblings) {
+  const uint64_t cap = core_cap(cx.options);
+  return static_cast<uint32_t>(std::clamp<uint64_t>(cap / std::max<uint32_t>(siblings, 1), 1, UINT32_MAX));
 }
 
-// Pass k's tasks, in group order: inputs, locks, limits (a triangle target shared by the
-// triangles each group holds). Each is written as task_N.json too, for other schedulers.
+// Per group: how many of the pass's groups join it in the next pass (cell >> 1).
+std::vector<uint32_t> siblings_of(const std::vector<Group>& groups) {
+  std::map<Cell, uint32_t> parents;
+  for (const Group& g : groups) ++parents[Cell{g.cell[0] >> 1, g.cell[1] >> 1, g.cell[2] >> 1}];
+  std::vector<uint32_t> out;
+  for (const Group& g : groups) out.push_back(parents[Cell{g.cell[0] >> 1, g.cell[1] >> 1, g.cell[2] >> 1}]);
+  return out;
+}
+
+// Pass k's tasks, in group order: inputs, locks, limits. The last pass: the final target and the
+// error left. Before it: the error limit's share and the memory cap; `probe` marks the first of
+// the two rounds of a triangle target (pick_threshold). Each is written as task_N.json too.
 std::vector<ChunkTask> plan_tasks(const PassContext& cx, uint32_t k, const std::vector<Group>& groups,
-                                  const Previous& prev) {
+                                  const Previous& prev, bool probe) {
   const std::filesystem::path dir = pass_dir(cx.work, k);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string(), "", "cannot create the folder: " + ec.message());
-  uint64_t total = 0;
-  for (uint64_t t : prev.triangles) total += t;
-  // Per group: how many groups of this pass join it in the next (cell >> 1).
-  std::map<Cell, uint32_t> parents;
-  for (const Group& g : groups) ++parents[Cell{g.cell[0] >> 1, g.cell[1] >> 1, g.cell[2] >> 1}];
-  std::vector<uint32_t> siblings;
-  for (const Group& g : groups) siblings.push_back(parents[Cell{g.cell[0] >> 1, g.cell[1] >> 1, g.cell[2] >> 1}]);
+  const std::vector<uint32_t> siblings = siblings_of(groups);
+  const bool last = k == cx.last;
   std::vector<ChunkTask> tasks;
   for (uint32_t g = 0; g < groups.size(); ++g) {
     ChunkTask t{.inputs = {},
                 .locked = groups[g].locked,
                 .output = dir / group_name(g, ".bin"),
-                .record = dir / group_name(g, ".json"),
-                .target_triangles = 0,
+                .record = dir / group_name(g, probe ? ".probe.json" : ".json"),
+                // A triangle target's earlier passes stop at a threshold instead (run_pass).
+                .target_triangles = last                               ? cx.options.target_triangles
+                                    : cx.options.target_triangles == 0 ? fits_in_core(cx, siblings[g])
+                                                                       : 0,
                 .max_error = pass_limit(cx.error_net, k, cx.last + 1, cx.spent),
                 .certify = cx.options.certify,
-                .keep_components = groups.size() > 1 || cx.options.keep_components};
-    uint64_t held = 0;
+                .search = last || cx.options.target_triangles == 0,
+                .keep_components = groups.size() > 1 || cx.options.keep_components,
+                .probe = probe};
     // The previous groups nest in this one (cell >> 1): those whose chunks it covers.
     for (size_t p = 0; p < prev.files.size(); ++p)
       if (std::includes(groups[g].chunks.begin(), groups[g].chunks.end(), prev.chunks[p].begin(), prev.chunks[p].end()))
-        t.inputs.push_back(prev.files[p]), held += prev.triangles[p];
-    t.target_triangles = group_target(cx, k, held, total, k < cx.last ? siblings[g] : 0);
-    write_file_atomically(dir / fmt::format("task_{:06}.json", g), task_json(t));
+        t.inputs.push_back(prev.files[p]);
+    write_file_atomically(dir / fmt::format("task_{:06}{}.json", g, probe ? ".probe" : ""), task_json(t));
     tasks.push_back(std::move(t));
   }
   return tasks;
 }
 
-// One pass: planned, run on threads, gathered; `prev` becomes this pass's output.
+// The triangles a probe's run has after its last sampled step with a bound ≤ e.
+uint64_t triangles_at(const std::vector<std::pair<uint64_t, double>>& curve, double e) {
+  uint64_t t = curve.front().first;
+  for (const auto& [triangles, bound] : curve)
+    if (bound <= e) t = triangles;
+  return t;
+}
+
+// A triangle target before the last pass: one error threshold for every group, the smallest at
+// which their probes' triangles sum to at most `keep`, so the pass removes collapses in one
+// bound order across its groups, as in core, instead of the same fraction of each (which
+// measured 2.9× the in-core distance on the bunny at 1 %: a detailed group was forced as far as
+// a flat one). +inf when even the probes' ends keep more.
+double pick_threshold(const std::vector<ChunkTaskRecord>& probes, double keep) {
+  std::vector<double> bounds;
+  for (const auto& p : probes)
+    for (const auto& point : p.curve) bounds.push_back(point.second);
+  std::sort(bounds.begin(), bounds.end());
+  bounds.erase(std::unique(bounds.begin(), bounds.end()), bounds.end());
+  auto kept = [&](double e) {
+    uint64_t sum = 0;
+    for (const auto& p : probes) sum += triangles_at(p.curve, e);
+    return static_cast<double>(sum);
+  };
+  const auto it = std::partition_point(bounds.begin(), bounds.end(), [&](double e) { return kept(e) > keep; });
+  return it == bounds.end() ? std::numeric_limits<double>::infinity() : *it;
+}
+
+// One pass: planned, run on threads, gathered; `prev` becomes this pass's output. With a
+// triangle target before the last pass: only as far as the next merge needs to fit in core
+// (the cap per group of the next pass, never below the target), in one bound order across the
+// groups: probes first, then every task stopped at the threshold picked from their curves.
 PassReport run_pass(const PassContext& cx, uint32_t k, Previous& prev) {
   const std::vector<Group> groups = plan_groups(cx.manifest, k);
-  const std::vector<ChunkTask> tasks = plan_tasks(cx, k, groups, prev);
-  const std::vector<ChunkTaskRecord> records = run_tasks(tasks, cx.options.threads);
   PassReport pass{.level = k, .triangles_in = 0, .triangles_out = 0, .bound = 0, .groups = {}};
   for (uint64_t t : prev.triangles) pass.triangles_in += t;
+  std::vector<ChunkTask> tasks = plan_tasks(cx, k, groups, prev, false);
+  const double target = cx.options.target_triangles;
+  if (k < cx.last && target > 0) {
+    const double total = static_cast<double>(pass.triangles_in);
+    const double next_groups = static_cast<double>(plan_groups(cx.manifest, k + 1).size());
+    const double keep = std::max(target, static_cast<double>(core_cap(cx.options)) * next_groups);
+    std::vector<ChunkTaskRecord> probes;
+    if (keep >= total) {
+      pass.threshold = 0;  // nothing to remove yet: collapses of a zero bound only
+    } else {
+      probes = run_tasks(plan_tasks(cx, k, groups, prev, true), cx.options.threads);
+      pass.threshold = pick_threshold(probes, keep);
+    }
+    for (ChunkTask& t : tasks) {
+      t.max_error = std::min(t.max_error, pass.threshold);
+      write_file_atomically(t.record.parent_path() / ("task_" + t.record.stem().string().substr(6) + ".json"),
+                            task_json(t));
+    }
+  }
+  const std::vector<ChunkTaskRecord> records = run_tasks(tasks, cx.options.threads);
   prev = {};
   for (size_t g = 0; g < groups.size(); ++g) {
     pass.groups.push_back({.cell = {groups[g].cell[0], groups[g].cell[1], groups[g].cell[2]},
@@ -306,6 +357,7 @@ std::string pipeline_json(const PipelineReport& r) {
                       {"triangles_in", p.triangles_in},
                       {"triangles_out", p.triangles_out},
                       {"bound", p.bound},
+                      {"error_threshold", p.threshold},
                       {"bound_source", "the largest of its groups' bounds (the groups partition the mesh)"},
                       {"chunks", std::move(groups)}});
   }

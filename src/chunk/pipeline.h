@@ -34,6 +34,9 @@ struct PipelineOptions {
   bool certify = true;           // each task's own, and the final mesh in core when it fits
   bool keep_components = false;  // in the last pass (one chunk); earlier passes always keep them
   int threads = 1;               // tasks run at once
+  // The most triangles one task may hold in core (0: memory_budget / kSimplifyBytesPerTriangle).
+  // A pass before the last reduces only as far as the next merge needs to fit it.
+  uint64_t core_triangles = 0;
   // The final certification loads the original whole: only when its triangles × 284 bytes
   // (kSimplifyBytesPerTriangle) fit this.
   uint64_t memory_budget = uint64_t{1} << 30;
@@ -51,6 +54,9 @@ struct PassReport {
   uint32_t level = 0;
   uint64_t triangles_in = 0, triangles_out = 0;
   double bound = 0;  // the largest of its groups' bounds
+  // With a triangle target before the last pass: the one mapping-bound threshold its groups
+  // stopped at (picked from probes, pipeline.cpp); +inf otherwise.
+  double threshold = std::numeric_limits<double>::infinity();
   std::vector<GroupReport> groups{};
 };
 

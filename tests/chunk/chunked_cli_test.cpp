@@ -29,11 +29,15 @@ TEST(ChunkedCli, ForcedChunksBoundHoldsAndOutputIsTheSameWhateverTheThreads) {
     const auto output = dir / ("out" + std::to_string(threads) + ".ply");
     const CliRun run =
         run_cli(dir, "simplify \"" + input.string() + "\" -o \"" + output.string() +
-                         "\" --ratio 0.1 --chunk-triangles 600 --json --threads " + std::to_string(threads));
+                         "\" --ratio 0.1 --chunk-triangles 600 --memory 400kB --json --threads " + std::to_string(threads));
     ASSERT_EQ(run.exit_code, 0) << run.out;
     const nlohmann::json j = nlohmann::json::parse(run.out);
     EXPECT_GT(j["passes"].size(), 1u);
     EXPECT_GT(j["chunked"]["chunks"].get<int>(), 4);
+    uint64_t early = 0;  // collapses before the last pass, borders locked (the budget forces them)
+    for (size_t p = 0; p + 1 < j["passes"].size(); ++p)
+      for (const auto& g : j["passes"][p]["chunks"]) early += g["task"]["collapses"].get<uint64_t>();
+    EXPECT_GT(early, 500u);
     EXPECT_LE(j["triangles"].get<int>(), 500);
     EXPECT_GE(j["triangles"].get<int>(), 490);
     const Mesh lod = read_scene(output).parts[0].mesh;

@@ -137,17 +137,20 @@ TEST(ChunkPipeline, TriangleTargetReachedAndTheBoundHoldsOnEveryPass) {
   const auto chunks = chunked_torus(dir, 50, 600, &original);  // 5,000 triangles, ≥ 9 chunks
   const uint32_t target = 500;
   const detail::PipelineReport r =
-      detail::run_pipeline(chunks, dir / "work", {.target_triangles = target, .threads = 2});
+      detail::run_pipeline(chunks, dir / "work", {.target_triangles = target, .threads = 2, .core_triangles = 1500});
   ASSERT_GT(r.passes.size(), 1u);
   EXPECT_GT(r.passes.front().groups.size(), 4u);
   EXPECT_EQ(r.passes.back().groups.size(), 1u);
   EXPECT_LE(r.mesh.triangles.size(), target);
   EXPECT_GE(r.mesh.triangles.size(), target - 4);
-  for (const auto& pass : r.passes) {
-    uint64_t collapses = 0;
-    for (const auto& g : pass.groups) collapses += g.record.collapses;
-    EXPECT_GT(collapses, 0u) << "pass " << pass.level;
-  }
+  // Collapses with locked borders before the last pass (the cap of 1,500 per task forces them),
+  // and in the last pass, all borders free.
+  uint64_t locked_collapses = 0;
+  for (size_t p = 0; p + 1 < r.passes.size(); ++p)
+    for (const auto& g : r.passes[p].groups) locked_collapses += g.record.locked_vertices > 0 ? g.record.collapses : 0;
+  EXPECT_GT(locked_collapses, 1000u);
+  EXPECT_GT(r.passes.back().groups.front().record.collapses, 0u);
+  EXPECT_TRUE(std::isfinite(r.passes[r.passes.size() - 2].threshold));
   // Pass 0 locked its borders: some locked vertices in every group, none in the last pass.
   for (const auto& g : r.passes.front().groups) EXPECT_GT(g.record.locked_vertices, 0u);
   EXPECT_EQ(r.passes.back().groups.front().record.locked_vertices, 0u);
@@ -161,7 +164,8 @@ TEST(ChunkPipeline, ErrorLimitSharedAmongPassesAndKept) {
   Mesh original;
   const auto chunks = chunked_torus(dir, 50, 600, &original);
   const double limit = 0.03;
-  const detail::PipelineReport r = detail::run_pipeline(chunks, dir / "work", {.max_error = limit, .threads = 2});
+  const detail::PipelineReport r =
+      detail::run_pipeline(chunks, dir / "work", {.max_error = limit, .threads = 2, .core_triangles = 1500});
   ASSERT_GT(r.passes.size(), 1u);
   EXPECT_LE(r.bound, limit);
   EXPECT_LT(r.mesh.triangles.size(), original.triangles.size() * 7 / 10);  // work was done
@@ -177,8 +181,8 @@ TEST(ChunkPipeline, ErrorLimitSharedAmongPassesAndKept) {
 TEST(ChunkPipeline, SameFilesWhateverTheThreadCount) {
   const std::filesystem::path dir = temp_dir();
   const auto chunks = chunked_torus(dir, 40, 500);
-  const detail::PipelineReport one = detail::run_pipeline(chunks, dir / "one", {.target_triangles = 300, .threads = 1});
-  const detail::PipelineReport two = detail::run_pipeline(chunks, dir / "two", {.target_triangles = 300, .threads = 2});
+  const detail::PipelineReport one = detail::run_pipeline(chunks, dir / "one", {.target_triangles = 300, .threads = 1, .core_triangles = 800});
+  const detail::PipelineReport two = detail::run_pipeline(chunks, dir / "two", {.target_triangles = 300, .threads = 2, .core_triangles = 800});
   ASSERT_GT(one.passes.size(), 1u);
   EXPECT_EQ(detail::pipeline_json(one), detail::pipeline_json(two));
   EXPECT_EQ(one.mesh.positions, two.mesh.positions);
