@@ -26,7 +26,7 @@ struct ChunkTask {
   std::filesystem::path record{};               // its ChunkTaskRecord as JSON
   uint32_t target_triangles = 0;
   double max_error = std::numeric_limits<double>::infinity();  // of this task's own bound
-  bool certify = true;          // bound = min(mapping bound, certified distance to the joined input)
+  bool certify = true;  // bound = min(mapping bound, certified distance to the joined input)
   // With certify and a finite max_error: the coarsest level certified within it (the one call's
   // --error search, past where the mapping bound stops). False: the level the mapping bound
   // reaches, certified as it is (a pass that picks its error threshold from the probes' curves).

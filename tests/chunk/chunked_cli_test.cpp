@@ -27,9 +27,9 @@ TEST(ChunkedCli, ForcedChunksBoundHoldsAndOutputIsTheSameWhateverTheThreads) {
   std::string out[2];
   for (int threads = 1; threads <= 2; ++threads) {
     const auto output = dir / ("out" + std::to_string(threads) + ".ply");
-    const CliRun run =
-        run_cli(dir, "simplify \"" + input.string() + "\" -o \"" + output.string() +
-                         "\" --ratio 0.1 --chunk-triangles 600 --memory 400kB --json --threads " + std::to_string(threads));
+    const CliRun run = run_cli(dir, "simplify \"" + input.string() + "\" -o \"" + output.string() +
+                                        "\" --ratio 0.1 --chunk-triangles 600 --memory 400kB --json --threads " +
+                                        std::to_string(threads));
     ASSERT_EQ(run.exit_code, 0) << run.out;
     const nlohmann::json j = nlohmann::json::parse(run.out);
     EXPECT_GT(j["passes"].size(), 1u);

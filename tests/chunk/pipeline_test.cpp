@@ -181,8 +181,10 @@ TEST(ChunkPipeline, ErrorLimitSharedAmongPassesAndKept) {
 TEST(ChunkPipeline, SameFilesWhateverTheThreadCount) {
   const std::filesystem::path dir = temp_dir();
   const auto chunks = chunked_torus(dir, 40, 500);
-  const detail::PipelineReport one = detail::run_pipeline(chunks, dir / "one", {.target_triangles = 300, .threads = 1, .core_triangles = 800});
-  const detail::PipelineReport two = detail::run_pipeline(chunks, dir / "two", {.target_triangles = 300, .threads = 2, .core_triangles = 800});
+  const detail::PipelineReport one =
+      detail::run_pipeline(chunks, dir / "one", {.target_triangles = 300, .threads = 1, .core_triangles = 800});
+  const detail::PipelineReport two =
+      detail::run_pipeline(chunks, dir / "two", {.target_triangles = 300, .threads = 2, .core_triangles = 800});
   ASSERT_GT(one.passes.size(), 1u);
   EXPECT_EQ(detail::pipeline_json(one), detail::pipeline_json(two));
   EXPECT_EQ(one.mesh.positions, two.mesh.positions);
