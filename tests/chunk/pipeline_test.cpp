@@ -9,6 +9,7 @@
 
 #include "boundlod/generate.h"
 #include "boundlod/measure.h"
+#include "boundlod/stats.h"
 #include "chunk/chunk_file.h"
 #include "chunk/chunk_task.h"
 #include "chunk/chunker.h"
@@ -123,6 +124,8 @@ void expect_bounds_hold(const std::filesystem::path& work, const detail::Pipelin
     std::snprintf(name, sizeof name, "pass_%02u", pass.level);
     const Mesh after = pass_mesh(work / name);
     EXPECT_EQ(after.triangles.size(), pass.triangles_out);
+    // The torus is closed: the chunks still join along their locked borders, with no crack.
+    EXPECT_EQ(compute_stats(after).border_edges, 0u) << "pass " << pass.level;
     EXPECT_LE(referee(before, after), pass.bound) << "pass " << pass.level;
     sum += pass.bound;
     EXPECT_LE(referee(original, after), sum * (1 + 1e-12)) << "after pass " << pass.level;
