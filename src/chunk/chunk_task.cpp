@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "boundlod/certify.h"
 #include "boundlod/error.h"
 #include "boundlod/io.h"
 #include "boundlod/simplify.h"
@@ -156,7 +157,7 @@ ChunkTaskRecord run_chunk_task(const ChunkTask& task) {
     return rec;
   }
   if (task.certify && !greedy.user.certify && r.steps > 0) {  // the level reached, certified as it is
-    r.certified_bound = certified_upper(r.mesh, r.pm.base, stored_triangle_bounds(r.pm, r.steps, 0));
+    r.certified_bound = certified_upper(r.mesh, CertifyTarget(r.pm.base), stored_triangle_bounds(r.pm, r.steps, 0));
     r.bound = std::min(r.bound, r.certified_bound);
   }
   Chunk out = extract_chunk(r.pm, r.steps, joined.global_ids);

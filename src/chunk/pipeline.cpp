@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "boundlod/certify.h"
 #include "boundlod/error.h"
 #include "boundlod/io.h"
 #include "chunk/chunker.h"
@@ -305,7 +306,7 @@ void finish(const Manifest& m, const Previous& last, const PipelineOptions& opti
   Mesh input;
   input.positions = whole.positions;
   input.triangles = whole.triangles;
-  report.certified_bound = certified_upper(stored_mesh(report.mesh, Precision::Float32), input, {});
+  report.certified_bound = certified_upper(stored_mesh(report.mesh, Precision::Float32), CertifyTarget(input), {});
   if (report.certified_bound < report.bound) report.bound = report.certified_bound, report.source = "certified";
 }
 
