@@ -34,6 +34,7 @@ pybind11_add_module(boundlod_python MODULE NO_EXTRAS  # no LTO: the library it l
   src/interrupt.cpp
   src/functions.cpp
   src/library_glue.cpp
+  src/chunked.cpp
 )
 set_target_properties(boundlod_python PROPERTIES OUTPUT_NAME _boundlod LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_include_directories(boundlod_python PRIVATE ${PROJECT_SOURCE_DIR}/src src)
@@ -41,7 +42,7 @@ target_link_libraries(boundlod_python PRIVATE boundlod TBB::tbb)
 
 # The Python sources next to the extension, so the build tree is the package (PYTHONPATH=build/
 # <preset>/python). Copied at build time: an edit shows up after the next build.
-set(python_sources boundlod/__init__.py boundlod/_boundlod.pyi boundlod/py.typed)
+set(python_sources boundlod/__init__.py boundlod/distributed.py boundlod/_boundlod.pyi boundlod/py.typed)
 set(copied)
 foreach(f ${python_sources})
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${f}
@@ -63,7 +64,7 @@ install(FILES ${python_sources} DESTINATION ${Python3_SITEARCH}/boundlod COMPONE
 if(BOUNDLOD_BUILD_TESTS)
   set(python_test_env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg
                       BOUNDLOD_CLI=$<TARGET_FILE:boundlod_cli>)
-  foreach(t test_arrays test_guarantee test_cli_equality test_interop test_interrupt test_stubs)
+  foreach(t test_arrays test_guarantee test_cli_equality test_interop test_interrupt test_stubs test_distributed)
     add_test(NAME Python.${t}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python/${t}.py)
     set_tests_properties(Python.${t} PROPERTIES TIMEOUT 900 ENVIRONMENT "${python_test_env}")

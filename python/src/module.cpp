@@ -11,6 +11,7 @@
 #include "boundlod/error.h"
 #include "boundlod/mesh.h"
 #include "boundlod/simplify.h"
+#include "chunked.h"
 #include "functions.h"
 #include "library_glue.h"
 
@@ -158,6 +159,30 @@ void bind_types(py::module_& m) {
       });
 }
 
+// The chunk pipeline (chunked.h; boundlod/distributed.py wraps it).
+void bind_chunked(py::module_& m) {
+  m.def("_chunk_file", &chunk_file, py::arg("input"), py::arg("output_dir"), py::kw_only(), py::arg("memory_budget"),
+        py::arg("max_chunk_triangles"));
+  m.def("_run_chunk_task_file", &run_chunk_task_file, py::arg("path"));
+  m.def(
+      "_simplify_chunked",
+      [](const std::string& chunk_dir, const std::string& work_dir, const std::string& output, long long triangles,
+         py::object error, bool certify, bool keep_components, int threads, uint64_t memory_budget,
+         uint64_t core_triangles, py::object run_task_files) {
+        const ChunkedArgs a{.triangles = triangles,
+                            .error = error_limit(error),
+                            .certify = certify,
+                            .keep_components = keep_components,
+                            .threads = threads,
+                            .memory_budget = memory_budget,
+                            .core_triangles = core_triangles};
+        return simplify_chunked(chunk_dir, work_dir, output, a, std::move(run_task_files));
+      },
+      py::arg("chunk_dir"), py::arg("work_dir"), py::arg("output"), py::kw_only(), py::arg("triangles"),
+      py::arg("error"), py::arg("certify"), py::arg("keep_components"), py::arg("threads"), py::arg("memory_budget"),
+      py::arg("core_triangles"), py::arg("run_task_files"));
+}
+
 void bind_functions(py::module_& m) {
   m.def(
       "_simplify",
@@ -215,6 +240,7 @@ void bind_functions(py::module_& m) {
       "_transform_stretch", [](const std::array<double, 16>& column_major) { return transform_stretch(column_major); },
       py::arg("column_major"));
   m.def("_stretched", &stretched, py::arg("stretch"), py::arg("distance"));
+  bind_chunked(m);
 }
 
 }  // namespace

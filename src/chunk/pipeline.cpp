@@ -131,6 +131,26 @@ std::vector<ChunkTaskRecord> run_tasks(const std::vector<ChunkTask>& tasks, int 
   return records;
 }
 
+// The task file plan_tasks wrote for a task: task_N.json beside group_N.json (probes: .probe.json).
+std::filesystem::path task_file_of(const ChunkTask& t) {
+  return t.record.parent_path() / ("task_" + t.record.filename().string().substr(6));
+}
+
+// On the local threads, or by the options' scheduler from the task files and then the records.
+std::vector<ChunkTaskRecord> run_pass_tasks(const std::vector<ChunkTask>& tasks, const PipelineOptions& options) {
+  if (!options.run_task_files) return run_tasks(tasks, options.threads);
+  std::vector<std::filesystem::path> files;
+  for (const ChunkTask& t : tasks) {
+    std::error_code ec;  // a record left by an earlier run must not stand in for a task not run
+    std::filesystem::remove(t.record, ec);
+    files.push_back(task_file_of(t));
+  }
+  options.run_task_files(files);
+  std::vector<ChunkTaskRecord> records;
+  for (const ChunkTask& t : tasks) records.push_back(read_record_file(t.record));
+  return records;
+}
+
 // The error limit of pass k of passes: the limit net of the final rounding, given out evenly, and
 // what earlier passes left unused carried on (their bounds are summed).
 double pass_limit(double net, uint32_t k, uint32_t passes, double spent) {
@@ -260,7 +280,7 @@ PassReport run_pass(const PassContext& cx, uint32_t k, Previous& prev) {
     if (keep >= total) {
       pass.threshold = 0;  // nothing to remove yet: collapses of a zero bound only
     } else {
-      probes = run_tasks(plan_tasks(cx, k, groups, prev, true), cx.options.threads);
+      probes = run_pass_tasks(plan_tasks(cx, k, groups, prev, true), cx.options);
       pass.threshold = pick_threshold(probes, keep);
     }
     for (ChunkTask& t : tasks) {
@@ -269,7 +289,7 @@ PassReport run_pass(const PassContext& cx, uint32_t k, Previous& prev) {
                             task_json(t));
     }
   }
-  const std::vector<ChunkTaskRecord> records = run_tasks(tasks, cx.options.threads);
+  const std::vector<ChunkTaskRecord> records = run_pass_tasks(tasks, cx.options);
   prev = {};
   for (size_t g = 0; g < groups.size(); ++g) {
     pass.groups.push_back({.cell = {groups[g].cell[0], groups[g].cell[1], groups[g].cell[2]},

@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -40,6 +41,11 @@ struct PipelineOptions {
   // The final certification loads the original whole: only when its triangles × 284 bytes
   // (kSimplifyBytesPerTriangle) fit this.
   uint64_t memory_budget = uint64_t{1} << 30;
+  // Another scheduler (Dask, python/boundlod/distributed.py): when set, a pass's tasks are not
+  // run on `threads` but handed over as their task files (task_N.json, chunk_task.h's
+  // read_task_file), all of the pass at once; it returns once every task has written its record,
+  // which run_pipeline then reads back (read_record_file). Exceptions propagate.
+  std::function<void(const std::vector<std::filesystem::path>& task_files)> run_task_files{};
 };
 
 struct GroupReport {

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "boundlod/error.h"
 #include "boundlod/generate.h"
 #include "boundlod/measure.h"
 #include "boundlod/stats.h"
@@ -202,6 +203,61 @@ TEST(ChunkPipeline, SameFilesWhateverTheThreadCount) {
     }
   }
   EXPECT_GT(files, 4u);
+}
+
+// Another scheduler's hook: the task files handed over pass by pass, run here in reverse order
+// from the files alone (as a Dask worker would), give the same bytes as the local threads.
+TEST(ChunkPipeline, TaskFilesRunByAnotherSchedulerGiveTheSameFiles) {
+  const std::filesystem::path dir = temp_dir();
+  const auto chunks = chunked_torus(dir, 40, 500);
+  const detail::PipelineReport threaded =
+      detail::run_pipeline(chunks, dir / "threads", {.target_triangles = 300, .threads = 2, .core_triangles = 800});
+  size_t calls = 0, tasks = 0;
+  const detail::PipelineReport other = detail::run_pipeline(
+      chunks, dir / "other",
+      {.target_triangles = 300,
+       .threads = 1,
+       .core_triangles = 800,
+       .run_task_files = [&](const std::vector<std::filesystem::path>& files) {
+         ++calls;
+         for (auto f = files.rbegin(); f != files.rend(); ++f) {
+           ASSERT_TRUE(std::filesystem::exists(*f)) << *f;
+           detail::run_chunk_task(detail::read_task_file(*f));
+           ++tasks;
+         }
+       }});
+  ASSERT_GT(other.passes.size(), 1u);
+  EXPECT_GE(calls, other.passes.size());
+  size_t groups = 0;
+  for (const auto& p : other.passes) groups += p.groups.size();
+  EXPECT_GE(tasks, groups);
+  EXPECT_LE(other.mesh.triangles.size(), 300u);
+  EXPECT_EQ(detail::pipeline_json(threaded), detail::pipeline_json(other));
+  EXPECT_EQ(threaded.mesh.positions, other.mesh.positions);
+  EXPECT_EQ(threaded.mesh.triangles, other.mesh.triangles);
+  size_t files = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir / "threads")) {
+    if (!e.is_regular_file()) continue;
+    const auto rel = std::filesystem::relative(e.path(), dir / "threads");
+    if (rel.filename().string().rfind("task_", 0) == 0) continue;  // they name their folder
+    EXPECT_EQ(slurp(e.path()), slurp(dir / "other" / rel)) << rel;
+    files += rel.extension() == ".bin";
+  }
+  EXPECT_GT(files, 4u);
+}
+
+// A scheduler that returns without running the tasks: no record, an error naming it (never a
+// record of an earlier run read in its place).
+TEST(ChunkPipeline, TaskFilesNotRunIsAnError) {
+  const std::filesystem::path dir = temp_dir();
+  const auto chunks = chunked_torus(dir, 30, 500);
+  detail::run_pipeline(chunks, dir / "work", {.target_triangles = 300, .threads = 1, .core_triangles = 800});
+  EXPECT_THROW(detail::run_pipeline(chunks, dir / "work",
+                                    {.target_triangles = 300,
+                                     .threads = 1,
+                                     .core_triangles = 800,
+                                     .run_task_files = [](const std::vector<std::filesystem::path>&) {}}),
+               InputError);
 }
 
 }  // namespace
