@@ -2,10 +2,13 @@
 
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "boundlod/error.h"
 #include "boundlod/io.h"
 #include "chunk/chunk_task.h"
 #include "chunk/chunker.h"
@@ -19,7 +22,7 @@ namespace {
 // The manifest's bbox diagonal, as `simplify --memory` computes it for a percentage.
 double manifest_diagonal(const std::filesystem::path& chunk_dir) {
   const std::filesystem::path file = chunk_dir / "manifest.json";
-  const nlohmann::json j = nlohmann::json::parse(load_source(file).bytes, nullptr, false);
+  const nlohmann::json j = nlohmann::json::parse(detail::load_source(file).bytes, nullptr, false);
   if (j.is_discarded() || !j.contains("bbox_min") || !j.contains("bbox_max"))
     throw InputError(file.string(), "", "not a chunk manifest");
   double sum = 0;
@@ -54,9 +57,12 @@ py::dict chunk_file(const std::string& input, const std::string& output_dir, uin
                                 {.memory_budget = memory_budget, .max_chunk_triangles = max_chunk_triangles});
   }
   py::dict d;
-  d["triangles"] = r.triangles, d["listed_vertices"] = r.listed_vertices;
+  d["triangles"] = r.triangles;
+  d["listed_vertices"] = r.listed_vertices;
   d["grid"] = py::make_tuple(r.grid[0], r.grid[1], r.grid[2]);
-  d["chunks"] = r.chunks, d["largest_chunk"] = r.largest_chunk, d["border_vertices"] = r.border_vertices;
+  d["chunks"] = r.chunks;
+  d["largest_chunk"] = r.largest_chunk;
+  d["border_vertices"] = r.border_vertices;
   return d;
 }
 
