@@ -56,13 +56,18 @@ def _dask_runner(client):
     """A pass's task files submitted to `client`, returning once all have run. pure=False: each
     submission its own key, so a rerun pass (a retry of the whole call) is never answered from a
     result Dask still holds for files since deleted; a worker lost mid-task is Dask's to rerun
-    (distributed.scheduler.allowed-failures). The first task that raises is raised here."""
+    (distributed.scheduler.allowed-failures). The first task that raises is raised here, once
+    every task of the pass has ended: none still writes when the caller removes the work folder."""
     def run(files):
+        from distributed import wait
         futures = client.map(_run_task, list(files), pure=False)
         try:
             client.gather(futures)
+        except Exception:
+            wait(futures)
+            raise
         finally:
-            client.cancel(futures)  # after a failure: the rest need not run; after success: released
+            client.cancel(futures)  # released: the record files are the results
     return run
 
 

@@ -75,7 +75,8 @@ std::string simplify_chunked(const std::string& chunk_dir, const std::string& wo
                              const ChunkedArgs& args, py::object run_task_files) {
   if (args.threads < 0) throw py::value_error("threads must be >= 0 (0: every core)");
   detail::PipelineOptions options{
-      .target_triangles = args.triangles < 0 ? 0u : static_cast<uint32_t>(std::min<long long>(args.triangles, UINT32_MAX)),
+      .target_triangles =
+          args.triangles < 0 ? 0u : static_cast<uint32_t>(std::min<long long>(args.triangles, UINT32_MAX)),
       .max_error = std::numeric_limits<double>::infinity(),
       .certify = args.certify,
       .keep_components = args.keep_components,

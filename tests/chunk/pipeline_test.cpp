@@ -213,19 +213,19 @@ TEST(ChunkPipeline, TaskFilesRunByAnotherSchedulerGiveTheSameFiles) {
   const detail::PipelineReport threaded =
       detail::run_pipeline(chunks, dir / "threads", {.target_triangles = 300, .threads = 2, .core_triangles = 800});
   size_t calls = 0, tasks = 0;
-  const detail::PipelineReport other = detail::run_pipeline(
-      chunks, dir / "other",
-      {.target_triangles = 300,
-       .threads = 1,
-       .core_triangles = 800,
-       .run_task_files = [&](const std::vector<std::filesystem::path>& files) {
-         ++calls;
-         for (auto f = files.rbegin(); f != files.rend(); ++f) {
-           ASSERT_TRUE(std::filesystem::exists(*f)) << *f;
-           detail::run_chunk_task(detail::read_task_file(*f));
-           ++tasks;
-         }
-       }});
+  const detail::PipelineReport other =
+      detail::run_pipeline(chunks, dir / "other",
+                           {.target_triangles = 300,
+                            .threads = 1,
+                            .core_triangles = 800,
+                            .run_task_files = [&](const std::vector<std::filesystem::path>& files) {
+                              ++calls;
+                              for (auto f = files.rbegin(); f != files.rend(); ++f) {
+                                ASSERT_TRUE(std::filesystem::exists(*f)) << *f;
+                                detail::run_chunk_task(detail::read_task_file(*f));
+                                ++tasks;
+                              }
+                            }});
   ASSERT_GT(other.passes.size(), 1u);
   EXPECT_GE(calls, other.passes.size());
   size_t groups = 0;
