@@ -25,7 +25,7 @@ import tempfile as _tempfile
 
 from . import _boundlod, _count, _error_limit
 
-__all__ = ["simplify"]
+__all__ = ["simplify", "chunk_file", "run_chunk_task_file"]
 
 _UNITS = {"": 1, "b": 1, "kib": 2**10, "mib": 2**20, "gib": 2**30, "tib": 2**40,
           "kb": 10**3, "mb": 10**6, "gb": 10**9, "tb": 10**12}
@@ -46,10 +46,19 @@ def _memory(value):
     raise ValueError(f"memory: expected a size in bytes or such as '4GiB', '512MiB', not {value!r}")
 
 
-def _run_task(path):
-    """One chunk task from its task file, on whatever process runs it (a Dask worker imports this
-    module to find it). Returns the task's record as JSON; the record file is the result."""
-    return _boundlod._run_chunk_task_file(path)
+def chunk_file(path, folder, *, memory="1GiB", chunk_triangles=0):
+    """Cuts the PLY or OBJ file `path` into spatial chunks in `folder` (chunk_N.bin and
+    manifest.json, docs/chunks.md) in one streaming pass, sized by `memory` (284 bytes per
+    triangle) or at most `chunk_triangles` each. Returns the chunker's figures as a dict."""
+    return _boundlod._chunk_file(_os.fspath(path), _os.fspath(folder), memory_budget=_memory(memory),
+                                 max_chunk_triangles=_count(chunk_triangles, "chunk_triangles"))
+
+
+def run_chunk_task_file(path):
+    """Runs one chunk task from its task file (task_N.json of a pass), the GIL released, on
+    whatever process calls it (a Dask worker imports this module to find it). Writes the task's
+    chunk file and record, each atomically; returns the record as JSON text."""
+    return _boundlod._run_chunk_task_file(_os.fspath(path))
 
 
 def _dask_runner(client):
@@ -60,7 +69,7 @@ def _dask_runner(client):
     every task of the pass has ended: none still writes when the caller removes the work folder."""
     def run(files):
         from distributed import wait
-        futures = client.map(_run_task, list(files), pure=False)
+        futures = client.map(run_chunk_task_file, list(files), pure=False)
         try:
             client.gather(futures)
         except Exception:
@@ -72,7 +81,8 @@ def _dask_runner(client):
 
 
 def simplify(path, out, *, error=None, triangles=None, memory="1GiB", client=None, work_dir=None,
-             chunk_triangles=0, core_triangles=0, certify=True, keep_components=False, threads=0):
+             chunk_triangles=0, core_triangles=0, certify=True, keep_components=False, threads=0,
+             run_task_files=None):
     """Simplify the PLY or OBJ file `path` in chunks and write the LOD to `out` (.ply / .obj).
 
     Arguments:
@@ -90,31 +100,37 @@ def simplify(path, out, *, error=None, triangles=None, memory="1GiB", client=Non
       certify: each task's bound is the smaller of its mapping bound and its certified distance.
       keep_components: keep every connected component in the last pass.
       threads: local threads without a client (0: every core).
+      run_task_files: instead of a client, any scheduler: a callable given each pass's task
+        files (a list of str), returning once run_chunk_task_file has run every one of them.
 
     Returns the report as a dict (docs/chunks.md): "bound", a proven upper bound of the two-sided
     Hausdorff distance between `out` as written and the input, and "bound_source"; "triangles";
     "passes", each with its bound and per chunk where it comes from; "chunked", the chunker's
-    figures. Infinite figures (no certification done, no threshold) are None. Raises boundlod.InputError for a bad file, ValueError for bad arguments, and a
-    task's exception as Dask or the thread raised it; `out` is then left as it was.
+    figures. Infinite figures (no certification done, no threshold) are None. Raises
+    boundlod.InputError for a bad file, ValueError for bad arguments, and a task's exception as
+    Dask, the scheduler or the thread raised it; `out` is then left as it was.
     """
     limit = _error_limit(error)
     target = _count(triangles, "triangles")
     if limit is None and target < 0:
         raise ValueError("give error= or triangles= (or both)")
+    if client is not None and run_task_files is not None:
+        raise ValueError("give client= or run_task_files=, not both")
+    if client is not None:
+        run_task_files = _dask_runner(client)
     budget = _memory(memory)
     source, target_path = _os.path.abspath(_os.fspath(path)), _os.path.abspath(_os.fspath(out))
     own = work_dir is None
     work = (_tempfile.mkdtemp(prefix=_os.path.basename(target_path) + ".boundlod-", dir=_os.path.dirname(target_path))
             if own else _os.path.abspath(_os.fspath(work_dir)))
     try:
-        chunks = _boundlod._chunk_file(source, _os.path.join(work, "chunks"), memory_budget=budget,
-                                       max_chunk_triangles=_count(chunk_triangles, "chunk_triangles"))
+        chunks = chunk_file(source, _os.path.join(work, "chunks"), memory=budget, chunk_triangles=chunk_triangles)
         text = _boundlod._simplify_chunked(
             _os.path.join(work, "chunks"), _os.path.join(work, "work"), target_path,
             triangles=target, error=limit, certify=bool(certify), keep_components=bool(keep_components),
             threads=_count(threads, "threads"), memory_budget=budget,
             core_triangles=_count(core_triangles, "core_triangles"),
-            run_task_files=None if client is None else _dask_runner(client))
+            run_task_files=run_task_files)
     finally:
         if own:
             _shutil.rmtree(work, ignore_errors=True)

@@ -12,8 +12,6 @@ import boundlod
 import boundlod.distributed
 import meshes
 
-distributed = pytest.importorskip("distributed", reason="python3-distributed is not installed (scripts/setup)")
-
 # Forced small chunks and merges, so that there are several passes of several tasks.
 TARGET = 2000
 FORCE = {"chunk_triangles": 6000, "core_triangles": 9000}
@@ -37,6 +35,7 @@ def local_run(torus_ply, tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def client():
+    distributed = pytest.importorskip("distributed", reason="python3-distributed is not installed (scripts/setup)")
     # Loopback only, no dashboard; worker processes as on a real cluster.
     with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, host="127.0.0.1",
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as c:
@@ -54,6 +53,30 @@ def test_local_run_does_the_work(local_run):
     assert len(report["passes"]) > 1 and max(len(p["chunks"]) for p in report["passes"]) > 1
     assert 0 < report["triangles"] <= TARGET
     assert 0 < report["bound"] and data.startswith(b"ply")
+
+
+def test_any_scheduler_as_a_callable(torus_ply, local_run, tmp_path):
+    """run_task_files from Python: the task files run in reverse order give the same bytes; an
+    exception it raises comes out of simplify, and nothing is written."""
+    calls = []
+
+    def reverse(files):
+        calls.append(len(files))
+        for f in reversed(files):
+            boundlod.distributed.run_chunk_task_file(f)
+
+    out = tmp_path / "lod.ply"
+    report = boundlod.distributed.simplify(torus_ply, out, triangles=TARGET, run_task_files=reverse, **FORCE)
+    assert len(calls) >= len(report["passes"]) > 1 and max(calls) > 1
+    assert same_report(report, local_run[0]) and out.read_bytes() == local_run[1]
+
+    def failing(files):
+        raise RuntimeError("scheduler down")
+
+    with pytest.raises(RuntimeError, match="scheduler down"):
+        boundlod.distributed.simplify(torus_ply, tmp_path / "two.ply", triangles=TARGET, run_task_files=failing,
+                                      **FORCE)
+    assert sorted(os.listdir(tmp_path)) == ["lod.ply"]
 
 
 def test_dask_run_equals_the_threaded_run(torus_ply, local_run, client, tmp_path):
@@ -78,7 +101,7 @@ def kill_one_mid_task(client, done, killed):
         except Exception:  # a worker going away under the call
             continue
         for pid, keys in states.values():
-            tasks = [k for k in keys if k.startswith("_run_task-")]
+            tasks = [k for k in keys if k.startswith("run_chunk_task_file-")]
             if tasks:
                 os.kill(pid, signal.SIGKILL)
                 killed.append(tasks[0])
@@ -115,14 +138,14 @@ def test_killed_worker_mid_task_changes_nothing(torus_ply, local_run, client, tm
 
 
 def test_failing_task_raises_and_leaves_no_output(torus_ply, client, tmp_path, monkeypatch):
-    real = boundlod.distributed._run_task
+    real = boundlod.distributed.run_chunk_task_file
 
     def unreadable_task(path):  # shipped by value to the workers: the task file made unreadable JSON
         with open(path, "w") as f:
             f.write("{")
         return real(path)
 
-    monkeypatch.setattr(boundlod.distributed, "_run_task", unreadable_task)
+    monkeypatch.setattr(boundlod.distributed, "run_chunk_task_file", unreadable_task)
     out = tmp_path / "lod.ply"
     with pytest.raises(ValueError, match="task_"):
         boundlod.distributed.simplify(torus_ply, out, triangles=TARGET, client=client, **FORCE)
