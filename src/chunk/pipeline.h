@@ -6,8 +6,9 @@
 //   …        until one chunk is left (or a triangle target is reached), then the final mesh.
 //
 // Every task is a pure function of files (chunk_task.h), planned from the manifest alone, so any
-// scheduler can run them; run_pipeline runs them on local threads. Same files in → byte-identical
-// files out, whatever the thread count.
+// scheduler can run them; run_pipeline runs them on local threads, or hands each pass's task
+// files to PipelineOptions::run_task_files (Dask: python/boundlod/distributed.py). Same files in
+// → byte-identical files out, whatever the thread count or scheduler.
 //
 // The bound, against the ORIGINAL input (proof in docs/chunks.md): within one pass the chunks
 // partition the mesh, so H(∪ A_c, ∪ B_c) ≤ max_c H(A_c, B_c); across passes the Hausdorff
