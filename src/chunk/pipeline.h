@@ -6,8 +6,9 @@
 //   …        until one chunk is left (or a triangle target is reached), then the final mesh.
 //
 // Every task is a pure function of files (chunk_task.h), planned from the manifest alone, so any
-// scheduler can run them; run_pipeline runs them on local threads. Same files in → byte-identical
-// files out, whatever the thread count.
+// scheduler can run them; run_pipeline runs them on local threads, or hands each pass's task
+// files to PipelineOptions::run_task_files (Dask: python/boundlod/distributed.py). Same files in
+// → byte-identical files out, whatever the thread count or scheduler.
 //
 // The bound, against the ORIGINAL input (proof in docs/chunks.md): within one pass the chunks
 // partition the mesh, so H(∪ A_c, ∪ B_c) ≤ max_c H(A_c, B_c); across passes the Hausdorff
@@ -18,6 +19,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -40,6 +42,11 @@ struct PipelineOptions {
   // The final certification loads the original whole: only when its triangles × 284 bytes
   // (kSimplifyBytesPerTriangle) fit this.
   uint64_t memory_budget = uint64_t{1} << 30;
+  // Another scheduler (Dask, python/boundlod/distributed.py): when set, a pass's tasks are not
+  // run on `threads` but handed over as their task files (task_N.json, chunk_task.h's
+  // read_task_file), all of the pass at once; it returns once every task has written its record,
+  // which run_pipeline then reads back (read_record_file). Exceptions propagate.
+  std::function<void(const std::vector<std::filesystem::path>& task_files)> run_task_files{};
 };
 
 struct GroupReport {
