@@ -65,7 +65,7 @@ struct Fresh {
   Mesh mesh;
   std::vector<uint8_t> locked;
   Connectivity conn;
-  std::vector<Box> boxes;
+  std::vector<StoredBox> boxes;
   std::vector<uint32_t> edges;  // canonical half-edges: twin == kNone or twin > h
 };
 
@@ -76,7 +76,7 @@ Fresh prepare(std::string name, Mesh mesh) {
   SplitStats split = make_manifold(f.mesh);
   f.locked = std::move(split.junction);
   f.conn = build_connectivity(f.mesh.triangles, f.mesh.positions.size());
-  f.boxes.assign(f.mesh.triangles.size(), Box{});
+  f.boxes.assign(f.mesh.triangles.size(), StoredBox{});
   for (uint32_t h = 0; h < f.conn.twin.size(); ++h)
     if (f.conn.twin[h] == kNone || f.conn.twin[h] > h) f.edges.push_back(h);
   return f;

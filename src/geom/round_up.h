@@ -3,6 +3,7 @@
 #pragma once
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -17,5 +18,21 @@ inline double next_up(double x) {
 
 // a + b for a, b >= 0, rounded up.
 inline double add_up(double a, double b) { return next_up(a + b); }
+
+// The largest float <= c, and the smallest float >= c (c itself when a float holds it; the
+// infinities stay, NaN stays NaN). A double beyond the float range saturates at ±FLT_MAX on the
+// side it may (float_down of 1e300 is FLT_MAX) and becomes ±infinity on the other; the range is
+// tested first because converting an out-of-range double is undefined behaviour.
+inline float float_down(double c) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  if (c > kMax) return std::isinf(c) ? kInf : std::numeric_limits<float>::max();
+  if (c < -kMax) return -kInf;
+  float f = static_cast<float>(c);  // in range: the nearest float, possibly above c
+  if (static_cast<double>(f) > c) f = std::nextafter(f, -kInf);
+  return f;
+}
+
+inline float float_up(double c) { return -float_down(-c); }
 
 }  // namespace boundlod::geom

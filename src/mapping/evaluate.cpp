@@ -110,7 +110,7 @@ Reject prepare(const MeshView& mesh, uint32_t h, PrepareScratch& s, Local& L, bo
     maxabs = std::max({maxabs, std::fabs(L.pos[i].x), std::fabs(L.pos[i].y), std::fabs(L.pos[i].z)});
   }
   L.maxabs = maxabs;
-  for (uint32_t t : L.nb.old_tri_ids) L.old_boxes.push_back((*mesh.boxes)[t]);
+  for (uint32_t t : L.nb.old_tri_ids) L.old_boxes.push_back(load((*mesh.boxes)[t]));
   std::vector<Vec3>& normals = s.normals;
   normals.clear();
   for (const auto& t : L.nb.old_tris) normals.push_back(cross(L.pos[t[1]] - L.pos[t[0]], L.pos[t[2]] - L.pos[t[0]]));

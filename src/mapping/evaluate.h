@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mapping/box.h"
+#include "mapping/stored_box.h"
 #include "mapping/overlay.h"
 #include "mapping/placement.h"
 #include "mapping/scratch.h"
@@ -54,7 +55,7 @@ struct CollapseOptions {
 struct MeshView {
   const Connectivity* conn;
   const std::vector<Vec3>* positions;
-  const std::vector<Box>* boxes;                 // per triangle id
+  const std::vector<StoredBox>* boxes;           // per triangle id, rounded outward (mapping/stored_box.h)
   const std::vector<uint8_t>* locked = nullptr;  // per vertex: never collapsed (junctions)
   // §6: per-corner attributes and the seams they define (mapping/seams.h), or null. Seam edges
   // are constraint edges like borders; seam corners (`seams->pinned`) may be kept, never removed.

@@ -1,7 +1,15 @@
 #include "simplify/edge_queue.h"
 
-#include <cmath>
+#include <bit>
+#include <cstdint>
 #include <limits>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
+#include "geom/round_up.h"
 
 namespace boundlod::detail {
 
@@ -11,22 +19,26 @@ template <class T>
 void free_aligned(T* p) {
   ::operator delete[](p, kLine);
 }
+// Pages are given back once the heap has shrunk this far below its high water (a system call
+// per 4 MiB of nodes: nothing against the evaluations that shrink it).
+constexpr size_t kReleaseBytes = size_t{4} << 20;
 }  // namespace
 
-float float_below(double c) {
-  constexpr double kMax = std::numeric_limits<float>::max();
-  if (c > kMax) return std::isinf(c) ? std::numeric_limits<float>::infinity() : std::numeric_limits<float>::max();
-  if (c < -kMax) return -std::numeric_limits<float>::infinity();
-  float f = static_cast<float>(c);  // in range: the nearest float, possibly above c
-  if (static_cast<double>(f) > c) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-  return f;
-}
+float float_below(double c) { return geom::float_down(c); }
 
 EdgeQueue::EdgeQueue(size_t half_edges)
     : storage_(static_cast<Node*>(::operator new[]((half_edges + 3) * sizeof(Node), kLine)), free_aligned<Node>),
       heap_(storage_.get() + 3),
-      slot_(half_edges, kNone),
-      cost_(half_edges, std::numeric_limits<double>::infinity()) {}
+      slot_(half_edges, std::bit_cast<uint32_t>(std::numeric_limits<float>::infinity())),
+      queued_(half_edges, false) {}
+
+double EdgeQueue::cost(uint32_t h) const {
+  return queued_[h] ? heap_[slot_[h]].key : std::bit_cast<float>(slot_[h]);
+}
+
+void EdgeQueue::set_cost(uint32_t h, double c) {
+  if (!queued_[h]) slot_[h] = std::bit_cast<uint32_t>(float_below(c));
+}
 
 // Moves n up from index i (a hole) to where its parent pops before it.
 void EdgeQueue::sift_up(size_t i, Node n) {
@@ -55,21 +67,38 @@ void EdgeQueue::sift_down(size_t i, Node n) {
   place(i, n);
 }
 
+// Memory (docs/memory.md): the heap starts with every edge and shrinks as edges die, while the
+// loop's steps grow; the whole pages past the heap's end are returned to the system (they read
+// as zeros if the heap grows back, and are overwritten before they are read).
+void EdgeQueue::release_unused() {
+#ifdef __linux__
+  const auto page = static_cast<uintptr_t>(sysconf(_SC_PAGESIZE));
+  const auto from = (reinterpret_cast<uintptr_t>(heap_ + size_) + page - 1) / page * page;
+  const auto to = reinterpret_cast<uintptr_t>(heap_ + high_water_) / page * page;
+  if (to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
+#endif
+  high_water_ = size_;
+}
+
 void EdgeQueue::pop() {
-  slot_[heap_[0].h] = kNone;
+  const Node top = heap_[0];
+  queued_[top.h] = false;
+  slot_[top.h] = std::bit_cast<uint32_t>(top.key);
   const Node last = heap_[--size_];
   if (size_ > 0) sift_down(0, last);
+  if ((high_water_ - size_) * sizeof(Node) >= kReleaseBytes) release_unused();
 }
 
 void EdgeQueue::push(const QueueEntry& e) {
-  cost_[e.h] = e.cost;
   const Node n{float_below(e.cost), e.h};
-  const uint32_t at = slot_[e.h];
-  if (at == kNone) {
+  if (!queued_[e.h]) {
+    queued_[e.h] = true;
     sift_up(size_++, n);
+    if (size_ > high_water_) high_water_ = size_;
     return;
   }
   // Replace in place: the new key may belong above or below the old one's position.
+  const uint32_t at = slot_[e.h];
   if (at > 0 && before(n, heap_[(at - 1) / 4]))
     sift_up(at, n);
   else

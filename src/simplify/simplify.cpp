@@ -171,7 +171,7 @@ class Simplifier {
   tbb::enumerable_thread_specific<EvalScratch> worker_scratch_;
   std::vector<Vec3> positions_;
   Connectivity conn_;
-  std::vector<Box> boxes_;
+  std::vector<StoredBox> boxes_;  // rounded outward: mapping/stored_box.h
   // Per half-edge, one byte of flags (docs/memory.md): kDirty (lazy strategy: needs
   // re-evaluation before use), kExactKey (Order::Estimate: its key is its proven bound), kSeen
   // (collapse: already in affected_; cleared again before the collapse returns).
@@ -251,7 +251,7 @@ double Simplifier::estimated_bound(uint32_t h, Vec3 p) {
     outgoing_halfedges(conn_, v, key_ring_);
     for (uint32_t g : key_ring_) {
       const uint32_t t = tri_of(g);
-      box = std::max(box, farthest_corner(boxes_[t]));
+      box = std::max(box, farthest_corner(load(boxes_[t])));
       const Vec3 p0 = positions_[conn_.he_vertex[3 * t]];
       const Vec3 n = cross(positions_[conn_.he_vertex[3 * t + 1]] - p0, positions_[conn_.he_vertex[3 * t + 2]] - p0);
       const double len = length(n);
@@ -324,7 +324,7 @@ void Simplifier::reevaluate_ahead(const QueueEntry& first) {
   for (; i < ahead_.size(); ++i) {
     if (i > 0 && !pops_before(ahead_[i], best)) break;  // `best` would pop first
     push_evaluated(ahead_[i].h, batch_cost_[i]);
-    const QueueEntry taken{batch_cost_[i], ahead_[i].h};
+    const QueueEntry taken{queue_.cost(ahead_[i].h), ahead_[i].h};  // as the queue orders it: a float
     if (i == 0 || pops_before(taken, best)) best = taken;
   }
   for (; i < ahead_.size(); ++i) queue_.push(ahead_[i]);
@@ -380,7 +380,7 @@ void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) 
   collapse_edge(conn_, h);
   if (cheap_) add_to(quadrics_[a], quadrics_[b]);  // GH: the merged vertex answers for both
   positions_[a] = ev.position;
-  for (size_t j = 0; j < ev.new_tri_ids.size(); ++j) boxes_[ev.new_tri_ids[j]] = ev.new_boxes[j];
+  for (size_t j = 0; j < ev.new_tri_ids.size(); ++j) boxes_[ev.new_tri_ids[j]] = store_outward(ev.new_boxes[j]);
   bound_ = std::max(bound_, ev.bound);
   texture_bound_ = std::max(texture_bound_, ev.texture_bound);
   attrs_.apply(conn_, ev, a, result.pm);

@@ -25,6 +25,12 @@ namespace boundlod {
 using namespace detail;  // internals under test
 namespace {
 
+// A random box around the origin, as the simplifier stores boxes (floats, mapping/stored_box.h).
+StoredBox random_box(std::mt19937_64& rng, std::uniform_real_distribution<double>& side) {
+  const Box b{.lo = {-side(rng), -side(rng), -side(rng)}, .hi = {side(rng), side(rng), side(rng)}};
+  return store_outward(b);
+}
+
 struct PlanarTri {
   std::array<Vec2, 3> q;
   std::array<Vec3, 3> x;
@@ -67,7 +73,7 @@ struct Stats {
 };
 
 // Checks one collapsible edge; returns false (with a gtest failure) on a violation.
-void check_collapse(const Mesh& mesh, const Connectivity& c, const std::vector<Box>& boxes, uint32_t h,
+void check_collapse(const Mesh& mesh, const Connectivity& c, const std::vector<StoredBox>& boxes, uint32_t h,
                     const CollapseEvaluation& ev, const std::vector<CellPoint>& overlay, std::mt19937_64& rng,
                     Stats& stats) {
   (void)h;
@@ -138,7 +144,7 @@ void check_collapse(const Mesh& mesh, const Connectivity& c, const std::vector<B
       Vec3 o = at(olds[k], x);
       worst = std::max(worst, length(n - o));
       // eq. 9: for every point z of the old box, the original point o + z lies in n + new box.
-      const Box& ob = boxes[olds[k].id];
+      const Box ob = load(boxes[olds[k].id]);
       for (int corner = 0; corner < 8; ++corner) {
         Vec3 z{corner & 1 ? ob.hi.x : ob.lo.x, corner & 2 ? ob.hi.y : ob.lo.y, corner & 4 ? ob.hi.z : ob.lo.z};
         ASSERT_TRUE(in_box(o + z - n, ev.new_boxes[j], tol)) << "box containment fails at a sample";
@@ -168,14 +174,11 @@ void check_collapse(const Mesh& mesh, const Connectivity& c, const std::vector<B
 
 Stats check_mesh(const Mesh& mesh, bool random_boxes, uint64_t seed) {
   Connectivity c = build_connectivity(mesh.triangles, mesh.positions.size());
-  std::vector<Box> boxes(mesh.triangles.size());
+  std::vector<StoredBox> boxes(mesh.triangles.size());
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> side(0, 0.01);
   if (random_boxes)
-    for (Box& b : boxes) {
-      b.lo = {-side(rng), -side(rng), -side(rng)};
-      b.hi = {side(rng), side(rng), side(rng)};
-    }
+    for (StoredBox& b : boxes) b = random_box(rng, side);
   MeshView view{&c, &mesh.positions, &boxes};
   EvalScratch scratch;
   Stats stats;
@@ -241,7 +244,7 @@ TEST(Evaluate, HighValencePolesHoldAndOversizedNeighbourhoodsAreRefused) {
   report("sphere with 40-valent poles", s);
   EXPECT_GT(s.collapsible, s.evaluated / 2);
   Connectivity c = build_connectivity(wide.triangles, wide.positions.size());
-  std::vector<Box> boxes(wide.triangles.size());
+  std::vector<StoredBox> boxes(wide.triangles.size());
   MeshView view{&c, &wide.positions, &boxes};
   EvalScratch scratch;
   int pole_edges = 0, pole_collapsible = 0;
@@ -255,7 +258,7 @@ TEST(Evaluate, HighValencePolesHoldAndOversizedNeighbourhoodsAreRefused) {
 
   const Mesh wider = make_sphere(6, 70);
   Connectivity c2 = build_connectivity(wider.triangles, wider.positions.size());
-  std::vector<Box> boxes2(wider.triangles.size());
+  std::vector<StoredBox> boxes2(wider.triangles.size());
   MeshView view2{&c2, &wider.positions, &boxes2};
   int refused = 0;
   for (uint32_t h = 0; h < c2.twin.size(); ++h) {
@@ -269,7 +272,7 @@ TEST(Evaluate, HighValencePolesHoldAndOversizedNeighbourhoodsAreRefused) {
 TEST(Evaluate, PaperHeightRuleAlsoHolds) {
   Mesh m = make_terrain(12, 0.3, 9);
   Connectivity c = build_connectivity(m.triangles, m.positions.size());
-  std::vector<Box> boxes(m.triangles.size());
+  std::vector<StoredBox> boxes(m.triangles.size());
   MeshView view{&c, &m.positions, &boxes};
   EvalScratch scratch;
   std::mt19937_64 rng(4);
@@ -300,7 +303,7 @@ TEST(Evaluate, AngularSweepFindsEveryCrossingThatExhaustiveSearchFinds) {
   for (const Mesh& m : {make_terrain(16, 0.3, 11), jitter(make_sphere(12, 18), 0.03, 12),
                         jitter(make_wrinkled_torus(16), 0.02, 13), coarse, coarse_sphere, make_sphere(3, 4)}) {
     Connectivity c = build_connectivity(m.triangles, m.positions.size());
-    std::vector<Box> boxes(m.triangles.size());
+    std::vector<StoredBox> boxes(m.triangles.size());
     MeshView view{&c, &m.positions, &boxes};
     EvalScratch scratch;
     std::vector<CellPoint> fast, slow;
@@ -345,9 +348,9 @@ TEST(Evaluate, QueueKeyIsTheFullBoundUpToRounding) {
     const double diagonal = bbox_diagonal(m);
     Connectivity c = build_connectivity(m.triangles, m.positions.size());
     for (bool random_boxes : {false, true}) {
-      std::vector<Box> boxes(m.triangles.size());
+      std::vector<StoredBox> boxes(m.triangles.size());
       if (random_boxes)
-        for (Box& b : boxes) b.lo = {-side(rng), -side(rng), -side(rng)}, b.hi = {side(rng), side(rng), side(rng)};
+        for (StoredBox& b : boxes) b = random_box(rng, side);
       MeshView view{&c, &m.positions, &boxes};
       EvalScratch scratch;
       std::vector<CellPoint> overlay;
@@ -418,11 +421,11 @@ TEST(Evaluate, ScratchCarriesNothingBetweenEvaluations) {
     const CornerAttributes attrs = gather_corner_attributes(m, true, false, false);
     const SeamState seams = classify_seams(c, attrs);
     const std::vector<ChartStretch> stretch = chart_stretch(m, c);
-    std::vector<Box> boxes(m.triangles.size());
+    std::vector<StoredBox> boxes(m.triangles.size());
     std::vector<UvBox> uv_boxes(m.triangles.size());
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> side(0, 0.01);
-    for (Box& b : boxes) b.lo = {-side(rng), -side(rng), -side(rng)}, b.hi = {side(rng), side(rng), side(rng)};
+    for (StoredBox& b : boxes) b = random_box(rng, side);
     for (UvBox& b : uv_boxes) b = {{-side(rng), -side(rng)}, {side(rng), side(rng)}};
     MeshView view{&c, &m.positions, &boxes};
     if (m.has_uvs())
@@ -469,7 +472,7 @@ TEST(Evaluate, FoldedNeighbourhoodHasNoDirection) {
                     {0, 0, 0}, {1, 0, 0});
   m.positions[3] = {0.6, 0.2, 0};  // x1 pulled across c: (a, c, x1) and (a, x1, x2) flip
   Connectivity c = build_connectivity(m.triangles, m.positions.size());
-  std::vector<Box> boxes(m.triangles.size());
+  std::vector<StoredBox> boxes(m.triangles.size());
   MeshView view{&c, &m.positions, &boxes};
   EvalScratch scratch;
   CollapseEvaluation ev = evaluate_collapse(view, find_halfedge(c, 0, 1), {}, scratch);
@@ -480,7 +483,7 @@ TEST(Evaluate, FlatFanIsCollapsibleWithZeroError) {
   Mesh m = edge_fan({{0.5, 0.6, 0}, {-0.6, 0.5, 0}, {-0.6, -0.5, 0}, {0.5, -0.6, 0}}, {{1.6, -0.5, 0}, {1.6, 0.5, 0}},
                     {0, 0, 0}, {1, 0, 0});
   Connectivity c = build_connectivity(m.triangles, m.positions.size());
-  std::vector<Box> boxes(m.triangles.size());
+  std::vector<StoredBox> boxes(m.triangles.size());
   MeshView view{&c, &m.positions, &boxes};
   EvalScratch scratch;
   CollapseEvaluation ev = evaluate_collapse(view, find_halfedge(c, 0, 1), {}, scratch);

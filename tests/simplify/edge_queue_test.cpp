@@ -3,6 +3,7 @@
 // did before). Both must pop the same latest entries in the same order.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -44,7 +45,7 @@ TEST(EdgeQueue, PopsWhatAQueueOfEveryEntryPopsOnRandomPushesAndReplacements) {
     EdgeQueue q(n);
     Reference ref(n);
     // Few distinct costs (and infinity) so that ties by half-edge id are common, and costs within
-    // one float of each other (the heap's float keys tie; the exact costs must decide).
+    // one float of each other (the queue keeps floats: those tie, and the ids decide).
     const double one_up = std::nextafter(1.0, 2.0), big = 1e300;
     const double costs[] = {
         0.0, 0.5,   1.0,       one_up, std::nextafter(one_up, 2.0), 1.5,
@@ -55,10 +56,11 @@ TEST(EdgeQueue, PopsWhatAQueueOfEveryEntryPopsOnRandomPushesAndReplacements) {
       if (rng() % 3 != 0) {  // push a new key for an edge (a replacement when it is queued)
         const auto h = static_cast<uint32_t>(rng() % n);
         const double c = rng() % 2 == 0 ? costs[rng() % kCosts] : std::ldexp(static_cast<double>(rng() % 1000), -7);
-        ref.pq.push({c, h, ++ref.version[h]});
+        const double kept = float_below(c);  // what the queue orders by (docs/memory.md)
+        ref.pq.push({kept, h, ++ref.version[h]});
         ref.queued[h] = 1;
         q.push({c, h});
-        ASSERT_EQ(q.cost(h), c);
+        ASSERT_EQ(q.cost(h), kept);
       } else {
         ASSERT_EQ(q.empty(), ref.empty());
         if (q.empty()) continue;
@@ -69,6 +71,12 @@ TEST(EdgeQueue, PopsWhatAQueueOfEveryEntryPopsOnRandomPushesAndReplacements) {
         q.pop();
         ref.pq.pop();
         ref.queued[a.h] = 0;
+        ASSERT_EQ(q.cost(a.h), a.cost);  // kept while not queued
+        if (rng() % 4 == 0) {            // and replaced by set_cost
+          const double c = costs[rng() % kCosts];
+          q.set_cost(a.h, c);
+          ASSERT_EQ(q.cost(a.h), float_below(c));
+        }
         ++pops;
       }
       size_t queued = 0;
@@ -85,6 +93,37 @@ TEST(EdgeQueue, PopsWhatAQueueOfEveryEntryPopsOnRandomPushesAndReplacements) {
     EXPECT_TRUE(q.empty());
     EXPECT_GT(pops, 0u);
   }
+}
+
+// Large enough that the heap gives pages back as it shrinks (release_unused) and then grows into
+// them again: the pops still come out in (key, id) order, each entry once, against a sort.
+TEST(EdgeQueue, PopsInOrderAfterGivingPagesBackAndGrowingAgain) {
+  std::mt19937 rng(3);
+  constexpr uint32_t kN = 1u << 21;  // 16 MiB of nodes, several release steps
+  EdgeQueue q(kN);
+  std::vector<QueueEntry> ref;
+  const auto cost = [&] { return std::ldexp(static_cast<double>(rng() % 100000), -10); };
+  for (uint32_t h = 0; h < kN; ++h) q.push({cost(), h});
+  std::vector<uint8_t> popped(kN, 0);
+  size_t released_pops = 0;
+  for (; released_pops < kN - kN / 8; ++released_pops) {  // down to an eighth: pages go back
+    popped[q.top().h] = 1;
+    q.pop();
+  }
+  for (uint32_t h = 0; h < kN; ++h) {  // every popped edge back in: the heap grows into the pages
+    if (popped[h]) q.push({cost(), h});
+  }
+  ASSERT_EQ(q.size(), kN);
+  for (uint32_t h = 0; h < kN; ++h) ref.push_back({q.cost(h), h});
+  std::sort(ref.begin(), ref.end(), pops_before);
+  for (const QueueEntry& e : ref) {
+    ASSERT_FALSE(q.empty());
+    ASSERT_EQ(q.top().h, e.h);
+    ASSERT_EQ(q.top().cost, e.cost);
+    q.pop();
+  }
+  EXPECT_TRUE(q.empty());
+  EXPECT_GT(released_pops, size_t{1} << 20);
 }
 
 // The heap's keys: the largest float at or below the cost, so that their order never contradicts

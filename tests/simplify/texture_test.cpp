@@ -303,7 +303,7 @@ TEST(Textures, UvBoxesHoldOnEveryCollapseAgainstBruteForce) {
   const std::vector<ChartStretch> stretch = chart_stretch(mesh, c);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u01(0, 1);
-  std::vector<Box> boxes(mesh.triangles.size());
+  std::vector<StoredBox> boxes(mesh.triangles.size());
   std::vector<UvBox> uv_boxes(mesh.triangles.size());
   for (UvBox& b : uv_boxes) b = {{-0.01 * u01(rng), -0.01 * u01(rng)}, {0.01 * u01(rng), 0.01 * u01(rng)}};
   const std::vector<uint8_t> locked(mesh.positions.size(), 0);
