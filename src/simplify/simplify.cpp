@@ -620,10 +620,11 @@ Prepared prepare(const Mesh& input, const SimplifyOptions& options) {
   return p;
 }
 
-// The setup's temporaries (split, renumbering, connectivity) are freed by now, but glibc keeps
-// the pages of freed blocks below its mmap threshold (which grows up to 32 MB as large blocks are
-// freed), and the loop's own arrays mostly come from fresh mappings: without this, those pages
-// stay resident through the whole run (docs/memory.md).
+// Before the loop: the setup's temporaries (split, renumbering, connectivity) are freed by now,
+// but glibc keeps the pages of freed blocks below its mmap threshold (which grows up to 32 MB as
+// large blocks are freed), and the loop's own arrays mostly come from fresh mappings: without
+// this, those pages stay resident through the whole run. After it, likewise for the simplifier's
+// arrays, which the records, the base and the caller's encoding would not reuse (docs/memory.md).
 void release_free_memory() {
 #ifdef __GLIBC__
   malloc_trim(0);
@@ -665,8 +666,10 @@ SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
   SimplifyResult r = s->run();
   Steps steps = s->take_steps();
   s.reset();
+  release_free_memory();  // the simplifier's arrays, before the records and the base are made
   expand_steps(steps, r.pm);
   steps = {};
+  release_free_memory();
   restore_numbering(r.pm, order);
   order = {};
   if (split_is_identity) {
