@@ -62,6 +62,9 @@ void run(const PmArgs& args) {
   bar.finish();
   // Whole parts may vanish onto the others at extraction (docs/blpm.md, version 5).
   if (!args.keep_components) file.part_removals = part_removal_order(scene);
+  // Memory (docs/memory.md): each part's base is its own copy by now, so the scene as read goes
+  // before the file is encoded (the end of the run's peak: base, records and the encoding).
+  scene = {};
   write_pm_file(args.output, file);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (args.json) {

@@ -20,8 +20,8 @@ void free_aligned(T* p) {
   ::operator delete[](p, kLine);
 }
 // Pages are given back once the heap has shrunk this far below its high water (a system call
-// per 4 MiB of nodes: nothing against the evaluations that shrink it).
-constexpr size_t kReleaseBytes = size_t{4} << 20;
+// per MiB of nodes: nothing against the evaluations that shrink it).
+constexpr size_t kReleaseBytes = size_t{1} << 20;
 }  // namespace
 
 float float_below(double c) { return geom::float_down(c); }
