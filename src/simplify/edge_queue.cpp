@@ -1,7 +1,10 @@
 #include "simplify/edge_queue.h"
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <limits>
 
 #ifdef __linux__
@@ -26,18 +29,39 @@ constexpr size_t kReleaseBytes = size_t{1} << 20;
 
 float float_below(double c) { return geom::float_down(c); }
 
+uint16_t remainder_below(double c) {
+  const float key = float_below(c);
+  const double step = static_cast<double>(std::nextafter(key, std::numeric_limits<float>::infinity())) - key;
+  if (!std::isfinite(step)) return 0;  // key infinite or FLT_MAX: a saturated cost
+  const double units = std::floor((c - key) / step * 65536.0);
+  return units >= 65535.0 ? uint16_t{65535} : static_cast<uint16_t>(units);
+}
+
 EdgeQueue::EdgeQueue(size_t half_edges)
     : storage_(static_cast<Node*>(::operator new[]((half_edges + 3) * sizeof(Node), kLine)), free_aligned<Node>),
       heap_(storage_.get() + 3),
       slot_(half_edges, std::bit_cast<uint32_t>(std::numeric_limits<float>::infinity())),
-      queued_(half_edges, false) {}
+      queued_(half_edges, false),
+      remainder_(static_cast<uint16_t*>(std::calloc(half_edges + 1, sizeof(uint16_t))), std::free) {
+  if (!remainder_) throw std::bad_alloc();
+}
 
 double EdgeQueue::cost(uint32_t h) const {
   return queued_[h] ? heap_[slot_[h]].key : std::bit_cast<float>(slot_[h]);
 }
 
 void EdgeQueue::set_cost(uint32_t h, double c) {
-  if (!queued_[h]) slot_[h] = std::bit_cast<uint32_t>(float_below(c));
+  if (queued_[h]) return;
+  slot_[h] = std::bit_cast<uint32_t>(float_below(c));
+  remainder_[h] = remainder_below(c);
+}
+
+void EdgeQueue::requeue(uint32_t h) {
+  if (queued_[h]) return;
+  const Node n{std::bit_cast<float>(slot_[h]), h};
+  queued_[h] = true;
+  sift_up(size_++, n);
+  if (size_ > high_water_) high_water_ = size_;
 }
 
 // Moves n up from index i (a hole) to where its parent pops before it.
@@ -91,6 +115,7 @@ void EdgeQueue::pop() {
 
 void EdgeQueue::push(const QueueEntry& e) {
   const Node n{float_below(e.cost), e.h};
+  remainder_[e.h] = remainder_below(e.cost);  // before the sift, which reads it
   if (!queued_[e.h]) {
     queued_[e.h] = true;
     sift_up(size_++, n);

@@ -229,7 +229,7 @@ void Simplifier::evaluate_all() {
   for (uint32_t h = 0; h < n; ++h) {
     if (canonical(h) != h) continue;
     ++evaluations_;
-    queue_.push({queue_.cost(h), h});
+    queue_.requeue(h);
   }
 }
 
@@ -319,15 +319,16 @@ void Simplifier::reevaluate_ahead(const QueueEntry& first) {
     queue_.pop();
   }
   costs_of(ahead_edges_);
-  QueueEntry best{std::numeric_limits<double>::infinity(), ~uint32_t{0}};  // smallest taken so far
+  // Compared by the queue's own order (key and remainder, simplify/edge_queue.h): an entry not
+  // yet re-pushed at its popped cost, `best` at its new one.
+  uint32_t best = kNone;  // the smallest taken so far
   size_t i = 0;
   for (; i < ahead_.size(); ++i) {
-    if (i > 0 && !pops_before(ahead_[i], best)) break;  // `best` would pop first
+    if (i > 0 && !queue_.pops_before(ahead_[i].h, best)) break;  // `best` would pop first
     push_evaluated(ahead_[i].h, batch_cost_[i]);
-    const QueueEntry taken{queue_.cost(ahead_[i].h), ahead_[i].h};  // as the queue orders it: a float
-    if (i == 0 || pops_before(taken, best)) best = taken;
+    if (i == 0 || queue_.pops_before(ahead_[i].h, best)) best = ahead_[i].h;
   }
-  for (; i < ahead_.size(); ++i) queue_.push(ahead_[i]);
+  for (; i < ahead_.size(); ++i) queue_.requeue(ahead_[i].h);  // unchanged
 }
 
 // Edges evaluated against one unchanging mesh (together, see costs_of), then pushed in order.
@@ -348,7 +349,7 @@ void Simplifier::mark_dirty(uint32_t h) {
   }
   if (flag(h, kDirty)) return;
   set_flag(h, kDirty, true);
-  queue_.push({queue_.cost(h), h});
+  queue_.requeue(h);
 }
 
 // Edges whose neighbourhood includes a triangle at v: every edge at v or at one of its neighbours.
@@ -518,7 +519,7 @@ SimplifyResult Simplifier::run() {
           result.stop = StopReason::ErrorLimit;
           break;
         }
-        if (have) queue_.push(top);  // still current: the removal does not touch its neighbourhood
+        if (have) queue_.requeue(top.h);  // still current: the removal does not touch its neighbourhood
         remove_component(c, result);
         continue;
       }

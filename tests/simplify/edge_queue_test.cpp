@@ -16,13 +16,21 @@ using namespace detail;  // internals under test
 namespace {
 
 struct Versioned {
-  double cost;
+  double cost;  // the queue's key, float_below of the cost pushed
+  uint16_t remainder;
   uint32_t h, version;
 };
 
+// The documented order: key, then remainder, then half-edge id.
+bool pops_first(const Versioned& a, const Versioned& b) {
+  if (a.cost != b.cost) return a.cost < b.cost;
+  if (a.remainder != b.remainder) return a.remainder < b.remainder;
+  return a.h < b.h;
+}
+
 struct Reference {
   struct Later {  // std::priority_queue pops its largest: "largest" = pops first
-    bool operator()(const Versioned& a, const Versioned& b) const { return pops_before({b.cost, b.h}, {a.cost, a.h}); }
+    bool operator()(const Versioned& a, const Versioned& b) const { return pops_first(b, a); }
   };
   std::priority_queue<Versioned, std::vector<Versioned>, Later> pq;
   std::vector<uint32_t> version;
@@ -45,7 +53,7 @@ TEST(EdgeQueue, PopsWhatAQueueOfEveryEntryPopsOnRandomPushesAndReplacements) {
     EdgeQueue q(n);
     Reference ref(n);
     // Few distinct costs (and infinity) so that ties by half-edge id are common, and costs within
-    // one float of each other (the queue keeps floats: those tie, and the ids decide).
+    // one float of each other (their keys tie: the remainders decide, and the ids where those tie).
     const double one_up = std::nextafter(1.0, 2.0), big = 1e300;
     const double costs[] = {
         0.0, 0.5,   1.0,       one_up, std::nextafter(one_up, 2.0), 1.5,
@@ -57,7 +65,7 @@ TEST(EdgeQueue, PopsWhatAQueueOfEveryEntryPopsOnRandomPushesAndReplacements) {
         const auto h = static_cast<uint32_t>(rng() % n);
         const double c = rng() % 2 == 0 ? costs[rng() % kCosts] : std::ldexp(static_cast<double>(rng() % 1000), -7);
         const double kept = float_below(c);  // what the queue orders by (docs/memory.md)
-        ref.pq.push({kept, h, ++ref.version[h]});
+        ref.pq.push({kept, remainder_below(c), h, ++ref.version[h]});
         ref.queued[h] = 1;
         q.push({c, h});
         ASSERT_EQ(q.cost(h), kept);
@@ -101,8 +109,8 @@ TEST(EdgeQueue, PopsInOrderAfterGivingPagesBackAndGrowingAgain) {
   std::mt19937 rng(3);
   constexpr uint32_t kN = 1u << 21;  // 16 MiB of nodes, several release steps
   EdgeQueue q(kN);
-  std::vector<QueueEntry> ref;
-  const auto cost = [&] { return std::ldexp(static_cast<double>(rng() % 100000), -10); };
+  std::vector<uint32_t> ref;
+  const auto cost = [&] { return std::ldexp(static_cast<double>(rng() % 100000), -10) * (1 + 1e-12 * (rng() % 8)); };
   for (uint32_t h = 0; h < kN; ++h) q.push({cost(), h});
   std::vector<uint8_t> popped(kN, 0);
   size_t released_pops = 0;
@@ -114,16 +122,38 @@ TEST(EdgeQueue, PopsInOrderAfterGivingPagesBackAndGrowingAgain) {
     if (popped[h]) q.push({cost(), h});
   }
   ASSERT_EQ(q.size(), kN);
-  for (uint32_t h = 0; h < kN; ++h) ref.push_back({q.cost(h), h});
-  std::sort(ref.begin(), ref.end(), pops_before);
-  for (const QueueEntry& e : ref) {
+  for (uint32_t h = 0; h < kN; ++h) ref.push_back(h);
+  std::sort(ref.begin(), ref.end(), [&](uint32_t a, uint32_t b) { return q.pops_before(a, b); });
+  for (uint32_t h : ref) {
     ASSERT_FALSE(q.empty());
-    ASSERT_EQ(q.top().h, e.h);
-    ASSERT_EQ(q.top().cost, e.cost);
+    ASSERT_EQ(q.top().h, h);
     q.pop();
   }
   EXPECT_TRUE(q.empty());
   EXPECT_GT(released_pops, size_t{1} << 20);
+}
+
+// (key, remainder) never contradicts the costs' order, and tells apart costs 2^-38 apart (in the
+// float range), which float keys alone tie.
+TEST(EdgeQueue, KeyAndRemainderFollowTheCostsTo40Bits) {
+  std::mt19937_64 rng(5);
+  const auto pair_less = [](double a, double b) {
+    const float ka = float_below(a), kb = float_below(b);
+    return ka != kb ? ka < kb : remainder_below(a) < remainder_below(b);
+  };
+  int apart = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double c = std::ldexp(static_cast<double>(rng() >> 11), -static_cast<int>(rng() % 160)) * (i % 2 ? 1 : -1);
+    const double up = std::nextafter(c, HUGE_VAL), further = c + std::fabs(c) * std::ldexp(1.0, -38);
+    EXPECT_FALSE(pair_less(up, c)) << c;
+    EXPECT_FALSE(pair_less(further, c)) << c;
+    EXPECT_FALSE(float_below(c) < float_below(further) && pair_less(further, c)) << c;
+    if (std::fabs(c) > 1e-30 && std::fabs(c) < 1e30) {
+      EXPECT_TRUE(pair_less(c, further)) << c;  // 2^-38 apart: distinct
+      apart += float_below(c) == float_below(further);  // where the float keys alone tie
+    }
+  }
+  EXPECT_GT(apart, 5000);
 }
 
 // The heap's keys: the largest float at or below the cost, so that their order never contradicts
