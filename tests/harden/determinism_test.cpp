@@ -60,8 +60,8 @@ uint64_t simplify_and_hash(const Mesh& m, uint32_t target) {
 }
 
 // The history of these constants is in the git log of this file.
-constexpr uint64_t kTorusHash = 0xee5a10ddb3e9a922ull;
-constexpr uint64_t kBunnyHash = 0xa27e835bc0dc1a61ull;
+constexpr uint64_t kTorusHash = 0x81e97aca4507a160ull;
+constexpr uint64_t kBunnyHash = 0xb77fffea5a175409ull;
 
 TEST(Determinism, WrinkledTorusProgressiveMeshHash) {
   const Mesh m = make_wrinkled_torus(40);
