@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "mapping/box.h"
-#include "mapping/stored_box.h"
 #include "mapping/overlay.h"
 #include "mapping/placement.h"
 #include "mapping/scratch.h"
 #include "mapping/seams.h"
+#include "mapping/stored_box.h"
 #include "mapping/texture.h"
 #include "mesh/connectivity.h"
 

@@ -33,8 +33,6 @@ inline StoredBox store_outward(const Box& b) {
 }
 
 // Exact: every float is a double.
-inline Box load(const StoredBox& s) {
-  return {.lo = {s.lo[0], s.lo[1], s.lo[2]}, .hi = {s.hi[0], s.hi[1], s.hi[2]}};
-}
+inline Box load(const StoredBox& s) { return {.lo = {s.lo[0], s.lo[1], s.lo[2]}, .hi = {s.hi[0], s.hi[1], s.hi[2]}}; }
 
 }  // namespace boundlod::detail

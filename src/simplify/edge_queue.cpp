@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <new>
 #include <limits>
+#include <new>
 
 #ifdef __linux__
 #include <sys/mman.h>
@@ -46,9 +46,7 @@ EdgeQueue::EdgeQueue(size_t half_edges)
   if (!remainder_) throw std::bad_alloc();
 }
 
-double EdgeQueue::cost(uint32_t h) const {
-  return queued_[h] ? heap_[slot_[h]].key : std::bit_cast<float>(slot_[h]);
-}
+double EdgeQueue::cost(uint32_t h) const { return queued_[h] ? heap_[slot_[h]].key : std::bit_cast<float>(slot_[h]); }
 
 void EdgeQueue::set_cost(uint32_t h, double c) {
   if (queued_[h]) return;

@@ -93,9 +93,9 @@ class EdgeQueue {
   std::unique_ptr<Node[], void (*)(Node*)> storage_;
   Node* heap_;
   size_t size_ = 0;
-  size_t high_water_ = 0;        // the largest size since the last release_unused
-  std::vector<uint32_t> slot_;   // per half-edge: its index in heap_ if queued, else its cost's bits
-  std::vector<bool> queued_;     // per half-edge: whether slot_ is an index
+  size_t high_water_ = 0;       // the largest size since the last release_unused
+  std::vector<uint32_t> slot_;  // per half-edge: its index in heap_ if queued, else its cost's bits
+  std::vector<bool> queued_;    // per half-edge: whether slot_ is an index
   // Per half-edge: remainder_below of its last cost. Zeroed by calloc, whose pages stay the
   // kernel's zero pages until a cost is pushed: not part of the setup's peak (docs/memory.md).
   std::unique_ptr<uint16_t[], void (*)(void*)> remainder_;

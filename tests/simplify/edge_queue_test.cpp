@@ -149,7 +149,7 @@ TEST(EdgeQueue, KeyAndRemainderFollowTheCostsTo40Bits) {
     EXPECT_FALSE(pair_less(further, c)) << c;
     EXPECT_FALSE(float_below(c) < float_below(further) && pair_less(further, c)) << c;
     if (std::fabs(c) > 1e-30 && std::fabs(c) < 1e30) {
-      EXPECT_TRUE(pair_less(c, further)) << c;  // 2^-38 apart: distinct
+      EXPECT_TRUE(pair_less(c, further)) << c;          // 2^-38 apart: distinct
       apart += float_below(c) == float_below(further);  // where the float keys alone tie
     }
   }
