@@ -171,7 +171,7 @@ class Simplifier {
   tbb::enumerable_thread_specific<EvalScratch> worker_scratch_;
   std::vector<Vec3> positions_;
   Connectivity conn_;
-  std::vector<Box> boxes_;
+  std::vector<StoredBox> boxes_;  // rounded outward: mapping/stored_box.h
   // Per half-edge, one byte of flags (docs/memory.md): kDirty (lazy strategy: needs
   // re-evaluation before use), kExactKey (Order::Estimate: its key is its proven bound), kSeen
   // (collapse: already in affected_; cleared again before the collapse returns).
@@ -229,7 +229,7 @@ void Simplifier::evaluate_all() {
   for (uint32_t h = 0; h < n; ++h) {
     if (canonical(h) != h) continue;
     ++evaluations_;
-    queue_.push({queue_.cost(h), h});
+    queue_.requeue(h);
   }
 }
 
@@ -251,7 +251,7 @@ double Simplifier::estimated_bound(uint32_t h, Vec3 p) {
     outgoing_halfedges(conn_, v, key_ring_);
     for (uint32_t g : key_ring_) {
       const uint32_t t = tri_of(g);
-      box = std::max(box, farthest_corner(boxes_[t]));
+      box = std::max(box, farthest_corner(load(boxes_[t])));
       const Vec3 p0 = positions_[conn_.he_vertex[3 * t]];
       const Vec3 n = cross(positions_[conn_.he_vertex[3 * t + 1]] - p0, positions_[conn_.he_vertex[3 * t + 2]] - p0);
       const double len = length(n);
@@ -319,15 +319,16 @@ void Simplifier::reevaluate_ahead(const QueueEntry& first) {
     queue_.pop();
   }
   costs_of(ahead_edges_);
-  QueueEntry best{std::numeric_limits<double>::infinity(), ~uint32_t{0}};  // smallest taken so far
+  // Compared by the queue's own order (key and remainder, simplify/edge_queue.h): an entry not
+  // yet re-pushed at its popped cost, `best` at its new one.
+  uint32_t best = kNone;  // the smallest taken so far
   size_t i = 0;
   for (; i < ahead_.size(); ++i) {
-    if (i > 0 && !pops_before(ahead_[i], best)) break;  // `best` would pop first
+    if (i > 0 && !queue_.pops_before(ahead_[i].h, best)) break;  // `best` would pop first
     push_evaluated(ahead_[i].h, batch_cost_[i]);
-    const QueueEntry taken{batch_cost_[i], ahead_[i].h};
-    if (i == 0 || pops_before(taken, best)) best = taken;
+    if (i == 0 || queue_.pops_before(ahead_[i].h, best)) best = ahead_[i].h;
   }
-  for (; i < ahead_.size(); ++i) queue_.push(ahead_[i]);
+  for (; i < ahead_.size(); ++i) queue_.requeue(ahead_[i].h);  // unchanged
 }
 
 // Edges evaluated against one unchanging mesh (together, see costs_of), then pushed in order.
@@ -348,7 +349,7 @@ void Simplifier::mark_dirty(uint32_t h) {
   }
   if (flag(h, kDirty)) return;
   set_flag(h, kDirty, true);
-  queue_.push({queue_.cost(h), h});
+  queue_.requeue(h);
 }
 
 // Edges whose neighbourhood includes a triangle at v: every edge at v or at one of its neighbours.
@@ -380,7 +381,7 @@ void Simplifier::collapse(const CollapseEvaluation& ev, SimplifyResult& result) 
   collapse_edge(conn_, h);
   if (cheap_) add_to(quadrics_[a], quadrics_[b]);  // GH: the merged vertex answers for both
   positions_[a] = ev.position;
-  for (size_t j = 0; j < ev.new_tri_ids.size(); ++j) boxes_[ev.new_tri_ids[j]] = ev.new_boxes[j];
+  for (size_t j = 0; j < ev.new_tri_ids.size(); ++j) boxes_[ev.new_tri_ids[j]] = store_outward(ev.new_boxes[j]);
   bound_ = std::max(bound_, ev.bound);
   texture_bound_ = std::max(texture_bound_, ev.texture_bound);
   attrs_.apply(conn_, ev, a, result.pm);
@@ -518,7 +519,7 @@ SimplifyResult Simplifier::run() {
           result.stop = StopReason::ErrorLimit;
           break;
         }
-        if (have) queue_.push(top);  // still current: the removal does not touch its neighbourhood
+        if (have) queue_.requeue(top.h);  // still current: the removal does not touch its neighbourhood
         remove_component(c, result);
         continue;
       }
@@ -620,10 +621,11 @@ Prepared prepare(const Mesh& input, const SimplifyOptions& options) {
   return p;
 }
 
-// The setup's temporaries (split, renumbering, connectivity) are freed by now, but glibc keeps
-// the pages of freed blocks below its mmap threshold (which grows up to 32 MB as large blocks are
-// freed), and the loop's own arrays mostly come from fresh mappings: without this, those pages
-// stay resident through the whole run (docs/memory.md).
+// Before the loop: the setup's temporaries (split, renumbering, connectivity) are freed by now,
+// but glibc keeps the pages of freed blocks below its mmap threshold (which grows up to 32 MB as
+// large blocks are freed), and the loop's own arrays mostly come from fresh mappings: without
+// this, those pages stay resident through the whole run. After it, likewise for the simplifier's
+// arrays, which the records, the base and the caller's encoding would not reuse (docs/memory.md).
 void release_free_memory() {
 #ifdef __GLIBC__
   malloc_trim(0);
@@ -669,8 +671,10 @@ SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
   SimplifyResult r = s->run();
   Steps steps = s->take_steps();
   s.reset();
+  release_free_memory();  // the simplifier's arrays, before the records and the base are made
   expand_steps(steps, r.pm);
   steps = {};
+  release_free_memory();
   restore_numbering(r.pm, order);
   order = {};
   if (split_is_identity) {
