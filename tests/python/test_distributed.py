@@ -113,8 +113,8 @@ def transitions(dask_scheduler, key):
     return [t[2] for t in dask_scheduler.transition_log if t[0] == key]
 
 
-def test_killed_worker_mid_task_changes_nothing(torus_ply, local_run, client, tmp_path):
-    out = tmp_path / "lod.ply"
+def killed_run(client, torus_ply, out):
+    """One run with a worker SIGKILLed while it executes a chunk task: (report, killed key)."""
     done, killed, result = threading.Event(), [], {}
 
     def run():
@@ -127,14 +127,27 @@ def test_killed_worker_mid_task_changes_nothing(torus_ply, local_run, client, tm
     runner.start()
     kill_one_mid_task(client, done, killed)
     runner.join()
-    assert killed, "no worker was seen executing a task"
-    # The killed task was executing there, never finished before the worker died, and ran again
-    # elsewhere: processing, then processing again with no result (memory) in between.
-    story = client.run_on_scheduler(transitions, key=killed[0])
-    assert story.count("processing") >= 2, story
-    assert "memory" not in story[:story.index("processing", story.index("processing") + 1)], story
-    assert same_report(result["report"], local_run[0])
-    assert out.read_bytes() == local_run[1]
+    return result.get("report"), killed[0] if killed else None
+
+
+def test_killed_worker_mid_task_changes_nothing(torus_ply, local_run, client, tmp_path):
+    # A kill can land just after the task finished (the poll and the signal race on a loaded
+    # machine): such a run still has to give the same result, but does not count as mid-task; up
+    # to three runs for one that does.
+    mid_task = False
+    for attempt in range(3):
+        out = tmp_path / f"lod{attempt}.ply"
+        report, key = killed_run(client, torus_ply, out)
+        assert key, "no worker was seen executing a task"
+        assert same_report(report, local_run[0])
+        assert out.read_bytes() == local_run[1]
+        # Executing there and never finished before the worker died, then run again elsewhere:
+        # processing, then processing again with no result (memory) in between.
+        story = client.run_on_scheduler(transitions, key=key)
+        if story.count("processing") >= 2 and "memory" not in story[:story.index("processing", story.index("processing") + 1)]:
+            mid_task = True
+            break
+    assert mid_task, "no kill landed while a task was executing"
 
 
 def test_failing_task_raises_and_leaves_no_output(torus_ply, client, tmp_path, monkeypatch):
