@@ -147,6 +147,7 @@ std::vector<ChunkTaskRecord> run_pass_tasks(const std::vector<ChunkTask>& tasks,
   }
   options.run_task_files(files);
   std::vector<ChunkTaskRecord> records;
+  records.reserve(tasks.size());
   for (const ChunkTask& t : tasks) records.push_back(read_record_file(t.record));
   return records;
 }
@@ -194,6 +195,7 @@ std::vector<uint32_t> siblings_of(const std::vector<Group>& groups) {
   std::map<Cell, uint32_t> parents;
   for (const Group& g : groups) ++parents[Cell{g.cell[0] >> 1, g.cell[1] >> 1, g.cell[2] >> 1}];
   std::vector<uint32_t> out;
+  out.reserve(groups.size());
   for (const Group& g : groups) out.push_back(parents[Cell{g.cell[0] >> 1, g.cell[1] >> 1, g.cell[2] >> 1}]);
   return out;
 }

@@ -94,10 +94,13 @@ void EdgeQueue::sift_down(size_t i, Node n) {
 // as zeros if the heap grows back, and are overwritten before they are read).
 void EdgeQueue::release_unused() {
 #ifdef __linux__
+  // Offsets from the heap's start (pointer arithmetic on it, not integers cast to pointers).
   const auto page = static_cast<uintptr_t>(sysconf(_SC_PAGESIZE));
-  const auto from = (reinterpret_cast<uintptr_t>(heap_ + size_) + page - 1) / page * page;
-  const auto to = reinterpret_cast<uintptr_t>(heap_ + high_water_) / page * page;
-  if (to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
+  char* const base = reinterpret_cast<char*>(heap_);
+  const uintptr_t start = reinterpret_cast<uintptr_t>(base);
+  const uintptr_t from = (start + size_ * sizeof(Node) + page - 1) / page * page;  // addresses
+  const uintptr_t to = (start + high_water_ * sizeof(Node)) / page * page;
+  if (to > from) madvise(base + (from - start), to - from, MADV_DONTNEED);  // from ≥ start
 #endif
   high_water_ = size_;
 }
