@@ -31,7 +31,11 @@ uint32_t blocks_of(size_t triangles) { return static_cast<uint32_t>((triangles +
 }  // namespace
 
 Direction::Direction(const Mesh& from, const TriangleTree& to, double midpoint_slack, const Start& start)
-    : to_(to), midpoint_slack_(midpoint_slack) {
+    : to_(to),
+      midpoint_slack_(midpoint_slack),
+      settle_(start.settle),
+      record_support_(start.record_support),
+      lazy_seeds_(start.lazy_seeds) {
   // Corners first: their distances give L before any triangle is bounded, so seeded triangles
   // already below it need no bound of their own.
   std::vector<Nearest> at(from.positions.size(), Nearest{.lower = -1, .triangle = 0});
@@ -47,6 +51,9 @@ bool Direction::query_corners(const Mesh& from, std::vector<Nearest>& at, const 
   const double give_up = start.give_up;
   std::vector<uint32_t> owner(from.positions.size(), kNone);
   for (uint32_t i = 0; i < from.triangles.size(); ++i) {
+    // A triangle seeded at or below the start's settle needs no corner of its own, nor a lazy
+    // seed's until it is taken (root_item).
+    if (!start.seeds.empty() && (start.seeds[i] <= settle_ || (lazy_seeds_ && std::isfinite(start.seeds[i])))) continue;
     for (uint32_t v : from.triangles[i])
       if (owner[v] == kNone) owner[v] = i;
   }
@@ -98,8 +105,10 @@ void Direction::bound_roots(const Mesh& from, const std::vector<Nearest>& at, co
       tbb::simple_partitioner());
   size_t kept = 0;
   root_upper_.assign(from.triangles.size(), 0);
+  if (record_support_)
+    for (const Item& item : heap_) record_proof(item);
   for (const Item& item : heap_) {
-    if (item.upper <= lower_)
+    if (item.upper <= settled_below())
       settled_ = std::max(settled_, item.upper), root_upper_[item.root] = item.upper;
     else
       heap_[kept++] = item;
@@ -120,10 +129,13 @@ Direction::Item Direction::root_item(const Mesh& from, const std::vector<Nearest
             .candidate_count = 0,
             .depth = 0,
             .root = i};
-  if (!seeds.empty() && seeds[i] <= lower_) {
+  if (!seeds.empty() && seeds[i] <= settled_below()) {
     item.upper = seeds[i];  // never split: the driver stops at a threshold ≥ L
     item.candidates[0] = item.nearest[0];
     item.candidate_count = 1;
+  } else if (!seeds.empty() && lazy_seeds_ && std::isfinite(seeds[i])) {
+    item.upper = seeds[i];
+    item.bounded = item.cornered = false;
   } else {
     bound_item(item, {});
     if (!seeds.empty()) item.upper = std::min(item.upper, seeds[i]);
@@ -155,7 +167,7 @@ void Direction::bound_item(Item& item, std::span<const uint32_t> extra) const {
   double best = HUGE_VAL;
   size_t best_at = 0;
   // A bound ≤ L settles the item for good (L only grows): no need for the best candidate then.
-  const double settled = lower_ - item.slack;
+  const double settled = settled_below() - item.slack;
   for (size_t k = 0; k < n && !(best < settled); ++k) {
     double worst = 0;
     for (const Vec3& v : item.corners) {
@@ -164,10 +176,13 @@ void Direction::bound_item(Item& item, std::span<const uint32_t> extra) const {
     }
     if (worst < best) best = worst, best_at = k;
   }
+  item.proof = {best < HUGE_VAL ? pool[best_at] : kNoProof, kNoProof};
   // A piece over an edge of `to` (two candidates sharing it): the hinge bound (hinge.h).
   for (size_t i = 0; i < n && !(best < settled); ++i)
-    for (size_t j = i + 1; j < n && !(best < settled); ++j)
-      best = std::min(best, hinge_upper(item.corners, to_, pool[i], pool[j], up(2 * midpoint_slack_)));
+    for (size_t j = i + 1; j < n && !(best < settled); ++j) {
+      const double h = hinge_upper(item.corners, to_, pool[i], pool[j], up(2 * midpoint_slack_));
+      if (h < best) best = h, item.proof = {pool[i], pool[j]};
+    }
   std::swap(pool[0], pool[best_at]);  // the best candidate first: children try it early
   item.candidate_count = static_cast<uint8_t>(std::min<size_t>(n, kMaxCandidates));
   std::copy(pool.begin(), pool.begin() + item.candidate_count, item.candidates.begin());
@@ -177,7 +192,7 @@ void Direction::bound_item(Item& item, std::span<const uint32_t> extra) const {
 // An item whose U ≤ L can never decide the result (every threshold is ≥ L): it is settled, its U
 // kept in the maximum `settled_`, and the heap stays small.
 void Direction::push(Item item) {
-  if (item.upper <= lower_) {
+  if (item.upper <= settled_below()) {
     settled_ = std::max(settled_, item.upper);
     root_upper_[item.root] = std::max(root_upper_[item.root], item.upper);
     return;
@@ -204,9 +219,15 @@ void Direction::refine_top(double threshold) {
   if (!p.bounded) {
     // Bounded only now: most children are covered at once, and never need this.
     p.bounded = true;
+    if (!p.cornered) {
+      p.cornered = true;
+      for (size_t k = 0; k < 3; ++k)
+        last_hint_ = p.nearest[k] = query(p.corners[k], last_hint_, p.slack, p.root).triangle;
+    }
     const std::array<uint32_t, kMaxCandidates> inherited = p.candidates;
     const double before = p.upper;
     bound_item(p, std::span<const uint32_t>(inherited.data(), p.candidate_count));
+    record_proof(p);
     p.upper = std::min(p.upper, before);
     if (p.upper <= threshold) {
       push(p);
@@ -225,6 +246,7 @@ void Direction::refine_top(double threshold) {
     extra[0] = ng;
     std::copy(p.candidates.begin(), p.candidates.begin() + p.candidate_count, extra.begin() + 1);
     bound_item(p, std::span<const uint32_t>(extra.data(), p.candidate_count + 1u));
+    record_proof(p);
     p.upper = std::min(p.upper, before);
     if (p.upper <= threshold) {
       push(p);
@@ -244,8 +266,18 @@ bool Direction::try_cover(Item& item, double threshold) {
   if (!(bound <= threshold) || !(bound < item.upper)) return false;
   item.upper = bound;
   ++covers_;
+  // Support: the triangles that may meet P's shadow. The rest of S is proven apart from it
+  // (cover.cpp, apart_by_c), so these alone cover it and bound every point over them.
+  if (record_support_)
+    for (uint32_t c : cover_scratch_.meeting) support_.push_back({.root = item.root, .to = c});
   push(item);
   return true;
+}
+
+void Direction::record_proof(const Item& item) {
+  if (!record_support_) return;
+  for (uint32_t c : item.proof)
+    if (c != kNoProof) support_.push_back({.root = item.root, .to = c});
 }
 
 void Direction::split(const Item& p) {
@@ -278,7 +310,9 @@ void Direction::split(const Item& p) {
           .probed = false,
           .covered = false,
           .bounded = false,
-          .root = p.root});
+          .cornered = true,
+          .root = p.root,
+          .proof = p.proof});
   }
 }
 

@@ -14,6 +14,7 @@
 // other way round).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
@@ -45,6 +46,17 @@ class Direction {
     std::span<const double> seeds = {};
     // Once L exceeds it the construction stops: only lower() is then meaningful (h > give_up).
     double give_up = HUGE_VAL;
+    // A proven lower bound of what the driver stops at (the other direction's L): a piece whose U
+    // is at most it can never decide the result, so it is settled at once, and a corner all of
+    // whose triangles are seeded at most it is not queried (its distance is below it too).
+    double settle = 0;
+    // Keep, per triangle of `from`, the triangles of `to` its pieces' bounds were proven with
+    // (support()): a bound against a subset of `to` holds for any mesh that still has them all.
+    bool record_support = false;
+    // A seeded triangle above settle starts with its seed as U and is bounded (its corners
+    // queried) only when taken: for seeds as tight as the bound would be (a target's memory),
+    // most never are.
+    bool lazy_seeds = false;
   };
   Direction(const Mesh& from, const TriangleTree& to, double midpoint_slack, const Start& start);
 
@@ -64,6 +76,12 @@ class Direction {
   // Per triangle of `from`: the largest U of its pieces as things stand, a proven upper bound of
   // the distance from its points to `to` (only once the constructor has run to the end).
   std::vector<double> root_uppers() const;
+  // With Start::record_support: (triangle of `from`, triangle of `to` as a tree slot) for every
+  // bound proven, in the order proven (with repeats). Seeds' own supports are the caller's.
+  struct Support {
+    uint32_t root = 0, to = 0;
+  };
+  const std::vector<Support>& support() const { return support_; }
 
  private:
   struct Item {
@@ -77,8 +95,13 @@ class Direction {
     bool probed = false;   // its centroid's nearest triangle is among the candidates
     bool covered = false;  // the cover bound was tried
     bool bounded = true;   // upper is its own (not yet: its parent's, candidates its parent's)
+    bool cornered = true;  // nearest is known (not yet: a lazy seed's)
     uint32_t root = 0;     // the triangle of `from` it is part of
+    // The triangles of `to` the last bound_item's U came from (one candidate, or a hinge's two;
+    // kNoProof: none), for support().
+    std::array<uint32_t, 2> proof{kNoProof, kNoProof};
   };
+  static constexpr uint32_t kNoProof = 0xffffffffu;
   static bool lower_priority(const Item& a, const Item& b) { return a.upper < b.upper; }
   bool query_corners(const Mesh& from, std::vector<Nearest>& at, const Start& start);
   void bound_roots(const Mesh& from, const std::vector<Nearest>& at, const Start& start);
@@ -89,6 +112,9 @@ class Direction {
   Nearest query(Vec3 p, uint32_t hint, double slack, uint32_t root);
 
   bool try_cover(Item& item, double threshold);
+  // Pieces at or below this are settled: L, or the start's settle when larger.
+  double settled_below() const { return std::max(lower_, settle_); }
+  void record_proof(const Item& item);
 
   const TriangleTree& to_;
   CoverScratch cover_scratch_;
@@ -96,6 +122,11 @@ class Direction {
   double lower_ = 0;
   double kept_ = 0;     // largest U of the triangles kept for good at kMaxDepth
   double settled_ = 0;  // largest U of the triangles settled below L (push)
+  double settle_ = 0;   // Start::settle
+  bool record_support_ = false;
+  bool lazy_seeds_ = false;
+  uint32_t last_hint_ = 0;  // the last lazy corner query's answer, the next one's hint
+  std::vector<Support> support_;
   std::vector<Item> heap_;
   std::vector<double> root_upper_;  // per triangle of `from`: the largest U of its pieces out of the heap
   uint64_t splits_ = 0, queries_ = 0, covers_ = 0;

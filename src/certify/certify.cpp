@@ -147,9 +147,18 @@ std::optional<certify::Direction::Witness> gave_up_at(const certify::Direction& 
   return d.witness();
 }
 
+// What the b → a direction starts from: seeds per triangle of b (empty: none), and whether its
+// proofs' supports are kept (a target's memory).
+struct BStart {
+  std::span<const double> seeds = {};
+  bool record_support = false;
+};
+
 // b's tree given (built for Setup s); a's (when both directions are wanted) given or built here.
+// The b → a direction settles at once what is below a → b's L: the run never stops below it.
 Certified certify_directions(const Mesh& a, const certify::TriangleTree& tree_b, const certify::TriangleTree* tree_a,
-                             const Mesh& b, const Setup& s, const CertifyOptions& o, bool both) {
+                             const Mesh& b, const Setup& s, const CertifyOptions& o, bool both,
+                             const BStart& b_start = {}) {
   certify::Direction ab(a, tree_b, s.midpoint_slack, {.seeds = o.a_bounds, .give_up = o.give_up_above});
   if (ab.lower() > o.give_up_above) {
     // Decided while its corners were queried: the intervals are not (upper stays +∞).
@@ -167,7 +176,12 @@ Certified certify_directions(const Mesh& a, const certify::TriangleTree& tree_b,
   std::vector<certify::Direction*> dirs{&ab};
   if (both) {
     if (!tree_a) tree_a = &built_a.emplace(a, s.abs_error);
-    ba.emplace(b, *tree_a, s.midpoint_slack, certify::Direction::Start{.seeds = {}, .give_up = o.give_up_above});
+    ba.emplace(b, *tree_a, s.midpoint_slack,
+               certify::Direction::Start{.seeds = b_start.seeds,
+                                         .give_up = o.give_up_above,
+                                         .settle = ab.lower(),
+                                         .record_support = b_start.record_support,
+                                         .lazy_seeds = true});
     dirs.push_back(&*ba);
   }
   if (ba && ba->lower() > o.give_up_above) {
@@ -185,6 +199,7 @@ Certified certify_directions(const Mesh& a, const certify::TriangleTree& tree_b,
   const CertifiedDistance r = result_of(ab, ba ? &*ba : nullptr, run_value(dirs, o, s));
   Certified c{r, {}};
   c.record.a_uppers = ab.root_uppers();
+  if (ba && b_start.record_support) c.record.b_uppers = ba->root_uppers(), c.record.b_support = ba->support();
   if (r.exceeded) c.record.gave_up = gave_up_at(ab, o.give_up_above);
   if (r.exceeded && !c.record.gave_up && ba)
     c.record.gave_up = gave_up_at(*ba, o.give_up_above), c.record.gave_up_on_b = true;
@@ -274,10 +289,12 @@ CertifiedDistance certify_hausdorff(const Mesh& a, const CertifyTarget& b, const
     }
   }
   const std::vector<double> seeds = d.memory.seeds(a, options.a_bounds);
+  const certify::TargetMemory::BSeeds b_seeds = d.memory.b_seeds(a);
   CertifyOptions seeded = options;
   seeded.a_bounds = seeds;
-  const Certified c = certify_directions(a, d.tree, &tree_a, d.mesh, s, seeded, true);
-  d.memory.remember(a, c.record);
+  const Certified c =
+      certify_directions(a, d.tree, &tree_a, d.mesh, s, seeded, true, {.seeds = b_seeds.seeds, .record_support = true});
+  d.memory.remember(a, tree_a, c.record, b_seeds);
   return c.distance;
 }
 

@@ -25,6 +25,8 @@
 namespace boundlod::certify {
 
 struct CoverScratch {
+  // After a bound is given: kept is S, meeting the part of S that may meet P's shadow (the rest
+  // is proven apart from it), so meeting alone covers the shadow and the bound holds against it.
   std::vector<uint32_t> candidates, kept, meeting;
   struct Edge {
     uint64_t key = 0;   // its welded ids, smaller first

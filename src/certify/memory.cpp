@@ -64,8 +64,64 @@ std::vector<double> TargetMemory::seeds(const Mesh& a, std::span<const double> g
   return seeds;
 }
 
-void TargetMemory::remember(const Mesh& a, const RunRecord& run) {
+TargetMemory::BSeeds TargetMemory::b_seeds(const Mesh& a) {
   const std::lock_guard<std::mutex> lock(mutex_);
+  if (b_proven_.empty()) return {.seeds = {}, .generation = b_generation_};
+  std::vector<uint8_t> present(a_ids_.size(), 0);
+  for (const Tri& t : a.triangles) {
+    const auto it = a_ids_.find(key_of(a, t));
+    if (it != a_ids_.end()) present[it->second] = 1;
+  }
+  std::vector<double> seeds(b_proven_.size(), HUGE_VAL);
+  for (size_t i = 0; i < b_proven_.size(); ++i) {
+    const BProven& p = b_proven_[i];
+    // An empty support proves nothing (every finite U was proven with some triangle of a).
+    const auto begin = b_support_.begin() + p.begin, end = b_support_.begin() + p.end;
+    if (p.begin < p.end && std::all_of(begin, end, [&](uint32_t id) { return present[id] != 0; })) seeds[i] = p.upper;
+  }
+  return {.seeds = std::move(seeds), .generation = b_generation_};
+}
+
+// The new run's bounds replace the old (they are about the latest a). A triangle seeded from the
+// old ones keeps their support beside what this run proved for it: its U may still be the seed.
+// When another run replaced them meanwhile (concurrent levels of a chain), that support is gone:
+// such a triangle is not remembered.
+void TargetMemory::remember_b(const TriangleTree& tree_a, const RunRecord& run, const BSeeds& b_seeds) {
+  if (run.b_uppers.empty()) return;
+  if (a_ids_.size() > kMaxProven) a_ids_.clear(), b_proven_.clear(), b_support_.clear();
+  const bool same = b_seeds.generation == b_generation_ && b_seeds.seeds.size() == b_proven_.size();
+  constexpr uint32_t kUnset = 0xffffffffu;
+  std::vector<uint32_t> slot_id(run.b_support.empty() ? 0 : tree_a.size(), kUnset);
+  std::vector<std::vector<uint32_t>> ids(run.b_uppers.size());
+  for (const Direction::Support& s : run.b_support) {
+    uint32_t& id = slot_id[s.to];
+    if (id == kUnset)
+      id = a_ids_.try_emplace(key_of(tree_a.corners(s.to)), static_cast<uint32_t>(a_ids_.size())).first->second;
+    ids[s.root].push_back(id);
+  }
+  std::vector<BProven> proven(run.b_uppers.size());
+  std::vector<uint32_t> support;
+  for (size_t i = 0; i < proven.size(); ++i) {
+    std::vector<uint32_t>& own = ids[i];
+    const bool seeded = i < b_seeds.seeds.size() && std::isfinite(b_seeds.seeds[i]);
+    if (seeded && !same) continue;
+    if (seeded) own.insert(own.end(), b_support_.begin() + b_proven_[i].begin, b_support_.begin() + b_proven_[i].end);
+    std::sort(own.begin(), own.end());
+    own.erase(std::unique(own.begin(), own.end()), own.end());
+    if (!std::isfinite(run.b_uppers[i]) || own.empty()) continue;
+    proven[i] = {.upper = run.b_uppers[i],
+                 .begin = static_cast<uint32_t>(support.size()),
+                 .end = static_cast<uint32_t>(support.size() + own.size())};
+    support.insert(support.end(), own.begin(), own.end());
+  }
+  b_proven_ = std::move(proven);
+  b_support_ = std::move(support);
+  ++b_generation_;
+}
+
+void TargetMemory::remember(const Mesh& a, const TriangleTree& tree_a, const RunRecord& run, const BSeeds& b_seeds) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  remember_b(tree_a, run, b_seeds);
   if (run.gave_up) {
     const Mesh& from = run.gave_up_on_b ? b_ : a;
     gave_up_.insert(gave_up_.begin(), {.on_b = run.gave_up_on_b,

@@ -25,6 +25,7 @@ class TriangleTree {
   TriangleTree(const Mesh& mesh, double abs_error);
 
   bool empty() const { return corners_.empty(); }
+  uint32_t size() const { return static_cast<uint32_t>(corners_.size()); }
   const Corners& corners(uint32_t triangle) const { return corners_[triangle]; }
   // Its corners' ids, equal exactly when the positions are equal (copies welded): the cover
   // bound's parity argument (cover.h) needs which triangles share an edge.

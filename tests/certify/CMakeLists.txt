@@ -4,4 +4,5 @@ target_sources(boundlod_tests PRIVATE
   hinge_test.cpp
   cli_test.cpp
   levels_test.cpp
+  support_test.cpp
 )

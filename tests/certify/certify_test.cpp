@@ -339,5 +339,40 @@ TEST(Certify, TargetProvenBoundsCountOnlyForTheSameCorners) {
   EXPECT_GE(third.upper, certify_hausdorff(moved, b, o).lower);
 }
 
+// The input → LOD direction's bounds, kept by a target, hold against the next LOD only while it
+// still has every LOD triangle their proofs used: a hole in the next LOD (its triangles gone)
+// leaves the input's points under it far away, which bounds carried over regardless would hide.
+TEST(Certify, TargetReverseBoundsNeedEveryTriangleTheirProofUsed) {
+  const Mesh b = flat_grid(16, 0);    // the input
+  const Mesh a = flat_grid(5, 0.01);  // an LOD over all of it, 0.01 above (corners off the input's)
+  Mesh holed = a;                     // the same LOD less the triangles over a square
+  std::erase_if(holed.triangles, [&](const Tri& t) {
+    const Vec3 c = (1.0 / 3) * (holed.positions[t[0]] + holed.positions[t[1]] + holed.positions[t[2]]);
+    return std::fabs(c.x - 0.5) < 0.2 && std::fabs(c.y - 0.5) < 0.2;
+  });
+  ASSERT_LT(holed.triangles.size(), a.triangles.size());
+  auto brute = [&](const Mesh& lod) {
+    const Brute there = brute_one_sided(lod, b), back = brute_one_sided(b, lod);
+    return Brute{.value = std::max(there.value, back.value), .spacing = std::max(there.spacing, back.spacing)};
+  };
+  const CertifyOptions o{.tolerance = 1e-4};
+  const CertifiedDistance plain = certify_hausdorff(a, b, o);
+  expect_brackets(brute(a), plain.lower, plain.upper, 1e-4, "without a target");
+
+  const CertifyTarget target(b);
+  const CertifiedDistance first = certify_hausdorff(a, target, o);
+  expect_brackets(brute(a), first.lower, first.upper, 1e-4, "first");
+  // The same LOD again: every input triangle starts from its bound and needs no query.
+  const CertifiedDistance again = certify_hausdorff(a, target, o);
+  expect_brackets(brute(a), again.lower, again.upper, 1e-4, "again");
+  EXPECT_LT(again.queries, first.queries / 4);
+  // The holed LOD: the input's points under the hole are ~0.1 away, not 0.01.
+  const Brute holed_brute = brute(holed);
+  EXPECT_GT(holed_brute.value, 0.05);
+  const CertifiedDistance third = certify_hausdorff(holed, target, o);
+  expect_brackets(holed_brute, third.lower, third.upper, 1e-4, "holed");
+  EXPECT_GT(third.b_to_a_upper, 0.05);
+}
+
 }  // namespace
 }  // namespace boundlod
