@@ -92,27 +92,42 @@ void TargetMemory::remember_b(const TriangleTree& tree_a, const RunRecord& run, 
   const bool same = b_seeds.generation == b_generation_ && b_seeds.seeds.size() == b_proven_.size();
   constexpr uint32_t kUnset = 0xffffffffu;
   std::vector<uint32_t> slot_id(run.b_support.empty() ? 0 : tree_a.size(), kUnset);
-  std::vector<std::vector<uint32_t>> ids(run.b_uppers.size());
+  // Per triangle of b, its ids of a's triangles: this run's supports and its seed's kept ones
+  // (bucketed by triangle, each bucket then sorted without repeats).
+  const size_t n = run.b_uppers.size();
+  std::vector<uint8_t> lost(n, 0);  // seeded, but its seed's support is gone
+  std::vector<uint32_t> start(n + 1, 0);
+  for (const Direction::Support& s : run.b_support) ++start[s.root + 1];
+  for (uint32_t i = 0; i < n && i < b_seeds.seeds.size(); ++i) {
+    if (!std::isfinite(b_seeds.seeds[i])) continue;
+    if (!same)
+      lost[i] = 1;
+    else
+      start[i + 1] += b_proven_[i].end - b_proven_[i].begin;
+  }
+  for (size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<uint32_t> ids(start[n]), fill(start.begin(), start.end() - 1);
   for (const Direction::Support& s : run.b_support) {
     uint32_t& id = slot_id[s.to];
     if (id == kUnset)
       id = a_ids_.try_emplace(key_of(tree_a.corners(s.to)), static_cast<uint32_t>(a_ids_.size())).first->second;
-    ids[s.root].push_back(id);
+    ids[fill[s.root]++] = id;
   }
-  std::vector<BProven> proven(run.b_uppers.size());
+  for (uint32_t i = 0; i < n && i < b_seeds.seeds.size(); ++i)
+    if (std::isfinite(b_seeds.seeds[i]) && same)
+      for (uint32_t k = b_proven_[i].begin; k < b_proven_[i].end; ++k) ids[fill[i]++] = b_support_[k];
+  std::vector<BProven> proven(n);
   std::vector<uint32_t> support;
-  for (size_t i = 0; i < proven.size(); ++i) {
-    std::vector<uint32_t>& own = ids[i];
-    const bool seeded = i < b_seeds.seeds.size() && std::isfinite(b_seeds.seeds[i]);
-    if (seeded && !same) continue;
-    if (seeded) own.insert(own.end(), b_support_.begin() + b_proven_[i].begin, b_support_.begin() + b_proven_[i].end);
-    std::sort(own.begin(), own.end());
-    own.erase(std::unique(own.begin(), own.end()), own.end());
-    if (!std::isfinite(run.b_uppers[i]) || own.empty()) continue;
+  support.reserve(ids.size());
+  for (size_t i = 0; i < n; ++i) {
+    const auto begin = ids.begin() + start[i], end = ids.begin() + start[i + 1];
+    if (begin == end || lost[i] || !std::isfinite(run.b_uppers[i])) continue;
+    std::sort(begin, end);
+    const auto last = std::unique(begin, end);
     proven[i] = {.upper = run.b_uppers[i],
                  .begin = static_cast<uint32_t>(support.size()),
-                 .end = static_cast<uint32_t>(support.size() + own.size())};
-    support.insert(support.end(), own.begin(), own.end());
+                 .end = static_cast<uint32_t>(support.size() + (last - begin))};
+    support.insert(support.end(), begin, last);
   }
   b_proven_ = std::move(proven);
   b_support_ = std::move(support);
