@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "boundlod/research.h"
@@ -11,8 +12,8 @@
 namespace boundlod::detail {
 
 struct GreedyOptions {
-  SimplifyOptions user;  // its max_error / max_texture_error are the loop's limits as given
-  ResearchOptions research;
+  SimplifyOptions user{};  // its max_error / max_texture_error are the loop's limits as given
+  ResearchOptions research{};
   // With UVs: how far storing may move any corner's UV. The texture bound then grows by L times
   // as much (L = SimplifyResult::uv_lipschitz), so that much of max_texture_error is kept free
   // for it. L is known only inside, hence a distance here.
@@ -21,6 +22,11 @@ struct GreedyOptions {
   // locks the vertices a chunk shares with its neighbours so their meshes still join there
   // (src/chunk/chunk_task.h, docs/chunks.md).
   std::vector<uint8_t> locked{};
+  // Error limits below user.max_error, ascending (Order::Bound only; ignored otherwise): the loop
+  // stops at each and asks go_on, given the progressive mesh so far, whether to run on to the
+  // next (and at last to max_error). The collapses are those of one run to the limit it ends at.
+  std::vector<double> stages{};
+  std::function<bool(const ProgressiveMesh&)> go_on{};
 };
 
 // Fills pm, stop, evaluations, collapses, uv_lipschitz, and (for the whole run) triangles, bound

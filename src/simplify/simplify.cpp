@@ -114,7 +114,12 @@ class Simplifier {
   }
 
   // The progressive mesh without its base and its steps (the caller sets them: take_steps).
-  SimplifyResult run();
+  // begin, then run_to each limit in turn (ascending), then finish. run_to returns true when it
+  // stopped at the limit (a larger one continues as one run to it would have: bound order only).
+  void begin(SimplifyResult& result);
+  bool run_to(double limit, SimplifyResult& result);
+  void finish(SimplifyResult& result) const;
+  const Steps& steps() const { return steps_; }
   Steps take_steps() { return std::move(steps_); }
 
  private:
@@ -485,8 +490,7 @@ void Simplifier::remove_component(uint32_t c, SimplifyResult& result) {
   }
 }
 
-SimplifyResult Simplifier::run() {
-  SimplifyResult result;
+void Simplifier::begin(SimplifyResult& result) {
   // Reserved once (docs/memory.md): a doubling vector holds its records twice while it grows, and
   // the pages of the reserve that no record reaches are never touched.
   steps_.steps.reserve(max_steps_);
@@ -497,6 +501,9 @@ SimplifyResult Simplifier::run() {
                        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
   evaluate_all();
   report_progress();
+}
+
+bool Simplifier::run_to(double limit, SimplifyResult& result) {
   result.stop = StopReason::NothingCollapsible;
   CollapseEvaluation ev;
   QueueEntry top{};
@@ -514,8 +521,9 @@ SimplifyResult Simplifier::run() {
       const uint32_t c = removals_->best_candidate().first;
       const double removal_total = geom::add_up(bound_, removals_->trial(c));
       // With cheap_, a removal over the limit is not the end: smaller collapses may still follow.
-      if (removal_total <= collapse_total && !(cheap_ && removal_total > options_.max_error)) {
-        if (removal_total > options_.max_error) {
+      if (removal_total <= collapse_total && !(cheap_ && removal_total > limit)) {
+        if (removal_total > limit) {
+          if (have) queue_.requeue(top.h);  // still current: a larger limit takes it next
           result.stop = StopReason::ErrorLimit;
           break;
         }
@@ -528,13 +536,14 @@ SimplifyResult Simplifier::run() {
       if (limited_) result.stop = StopReason::ErrorLimit;
       break;
     }
-    if (collapse_total > options_.max_error) {
+    if (collapse_total > limit) {
       if (cheap_) {
         // Not in bound order: this edge alone is over the limit (until a collapse nearby).
         limited_ = true;
         queue_.set_cost(top.h, std::numeric_limits<double>::infinity());
         continue;
       }
+      queue_.requeue(top.h);  // still current and clean: a larger limit collapses it next
       result.stop = StopReason::ErrorLimit;
       break;
     }
@@ -548,6 +557,10 @@ SimplifyResult Simplifier::run() {
     if (steps_.steps.size() % kProgressEvery == 0) report_progress();
   }
   if (queue_.empty() && conn_.alive_triangles <= options_.target_triangles) result.stop = StopReason::TargetTriangles;
+  return result.stop == StopReason::ErrorLimit && !cheap_;
+}
+
+void Simplifier::finish(SimplifyResult& result) const {
   if (research_.heavy_checks) {
     std::string problem = validate_connectivity(conn_);
     if (!problem.empty()) throw std::logic_error("connectivity invalid at the end: " + problem);
@@ -558,7 +571,6 @@ SimplifyResult Simplifier::run() {
   result.uv_lipschitz = attrs_.lipschitz();
   result.evaluations = cheap_ ? final_evaluations_ : evaluations_;
   result.collapses = steps_.steps.size();
-  return result;
 }
 
 // The records of the steps, with the running maxima as the loop computed them: mapping bound
@@ -632,6 +644,24 @@ void release_free_memory() {
 #endif
 }
 
+// The progressive mesh of the steps so far, as run_greedy makes it at the end (a copy: the run
+// goes on). `prepared`: the split mesh when it is the base, null when the base is the input.
+ProgressiveMesh so_far(const Simplifier& s, const ProgressiveMesh& partial, const Renumbering& order, const Mesh& input,
+                       const SimplifyOptions& options, const Prepared* prepared) {
+  ProgressiveMesh pm = partial;
+  expand_steps(s.steps(), pm);
+  restore_numbering(pm, order);
+  if (prepared) {
+    pm.base = prepared->mesh;
+    pm.vertex_origin = prepared->split.origin;
+  } else {
+    pm.base = with_asked_attributes(input, options);
+    pm.vertex_origin.resize(pm.base.positions.size());
+    std::iota(pm.vertex_origin.begin(), pm.vertex_origin.end(), 0u);
+  }
+  return pm;
+}
+
 }  // namespace
 
 SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
@@ -668,7 +698,18 @@ SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
     s = std::make_unique<Simplifier>(mesh, greedy, std::move(locked), std::move(renumbered_component));
   }
   release_free_memory();
-  SimplifyResult r = s->run();
+  SimplifyResult r;
+  s->begin(r);
+  bool more = true;
+  if (options.order == Order::Bound && greedy.go_on)
+    for (double stage : greedy.stages) {
+      if (!(stage < options.max_error)) break;
+      more = s->run_to(stage, r) &&
+             greedy.go_on(so_far(*s, r.pm, order, input, options, split_is_identity ? nullptr : p.get()));
+      if (!more) break;
+    }
+  if (more) s->run_to(options.max_error, r);
+  s->finish(r);
   Steps steps = s->take_steps();
   s.reset();
   release_free_memory();  // the simplifier's arrays, before the records and the base are made
