@@ -138,6 +138,14 @@ size_t steps_within_written(const ProgressiveMesh& pm, double e, double rounding
 // Comparing the stretched sum with e, rather than dividing e by the stretch or subtracting the
 // rounding from it (either can round up), keeps the limit exact in scene units.
 Level extract_level(const ProgressiveMesh& pm, const LevelOptions& options) {
+  return detail::extract_level_from(pm, options, {});
+}
+
+}  // namespace boundlod
+
+namespace boundlod::detail {
+
+Level extract_level_from(const ProgressiveMesh& pm, const LevelOptions& options, const SearchStart& start) {
   const bool baked = !detail::is_identity(options.bake);
   const double stretch = baked ? transform_stretch(options.bake) : 1;
   size_t steps = options.target_triangles ? steps_for_triangles(pm, options.target_triangles) : pm.collapses.size();
@@ -160,7 +168,7 @@ Level extract_level(const ProgressiveMesh& pm, const LevelOptions& options) {
       std::optional<CertifyTarget> own;
       const CertifyTarget& input = options.certify_target ? *options.certify_target : own.emplace(pm.base);
       const detail::CertifiedLevel found =
-          detail::search_certified(pm, input, proved, last, options.max_error, options.precision);
+          detail::search_certified(pm, input, proved, last, options.max_error, options.precision, start);
       if (found.steps == proved) {
         LevelOptions shared = options;
         shared.certify_target = &input;
@@ -179,4 +187,4 @@ Level extract_level(const ProgressiveMesh& pm, const LevelOptions& options) {
   return level_at(pm, steps, options);
 }
 
-}  // namespace boundlod
+}  // namespace boundlod::detail

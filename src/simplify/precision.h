@@ -44,6 +44,10 @@ double uv_float32_reserve(const Mesh& mesh);
 // bunny (bench/README.md), so levels whose mapping bound is above kCertifySearchFactor·max_error
 // are not expected to certify within it.
 inline constexpr double kCertifySearchFactor = 8;
+// On its way there the loop stops at these multiples of max_error and certifies the level reached
+// (stored_level.cpp): one not within max_error ends the run (measured on the bunny at 0.1 %: the
+// level at 2·E is 1.2·E away, and the loop's run on to 8·E cost 2.6 G of 17.5 G instructions).
+inline constexpr double kCertifyStages[2] = {2, 4};
 
 // The level's positions as a file stores them (float32 at Precision::Float32).
 Mesh stored_mesh(const Mesh& level, Precision precision);
@@ -59,7 +63,15 @@ struct CertifiedLevel {
   size_t steps = 0;
   double upper = 0;
 };
+// What a staged run (simplify_greedy) already knows of the range: a level certified within e
+// (steps 0: none) and one refuted (the search stays below it).
+struct SearchStart {
+  CertifiedLevel certified{.steps = 0, .upper = std::numeric_limits<double>::infinity()};
+  size_t refuted = std::numeric_limits<size_t>::max();
+};
 CertifiedLevel search_certified(const ProgressiveMesh& pm, const CertifyTarget& input, size_t proved, size_t last,
-                                double e, Precision precision);
+                                double e, Precision precision, const SearchStart& start = {});
+// extract_level, its search started from what `start` knows.
+Level extract_level_from(const ProgressiveMesh& pm, const LevelOptions& options, const SearchStart& start);
 
 }  // namespace boundlod::detail
