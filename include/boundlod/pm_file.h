@@ -62,6 +62,9 @@ struct FileLevelOptions {
   double max_error = std::numeric_limits<double>::infinity();  // scene units
   // Instead of max_error: this fraction of each part's bbox diagonal in the scene (0.005 = 0.5 %).
   double max_error_of_diagonal = std::numeric_limits<double>::infinity();
+  // Certify each level as stored against its part's input (LevelOptions::certify); false: the
+  // mapping bound only (faster; with an error limit, the level the mapping proves).
+  bool certify = true;
 };
 struct FileLevel {
   Scene scene;                 // the parts at their levels, transforms kept (OBJ/PLY writers bake them)

@@ -23,12 +23,13 @@ namespace {
 struct ExtractArgs {
   std::string input, output, error;
   uint32_t triangles = 0;
-  bool has_triangles = false, json = false, quiet = false;
+  bool has_triangles = false, json = false, quiet = false, no_certify = false;
 };
 
 void run(const ExtractArgs& args) {
   const PmFile file = read_pm_file(args.input);
-  FileLevelOptions options{.target_triangles = args.has_triangles ? std::max(args.triangles, 1u) : 0};
+  FileLevelOptions options{.target_triangles = args.has_triangles ? std::max(args.triangles, 1u) : 0,
+                           .certify = !args.no_certify};
   // --error in scene units, or P% of each part's bbox diagonal in the scene (what `measure` compares).
   const ErrorSpec e = args.error.empty() ? ErrorSpec{HUGE_VAL, false} : parse_error_spec(args.error, "--error");
   if (e.percent) options.max_error_of_diagonal = e.value / 100;
@@ -74,6 +75,8 @@ void add_extract_command(CLI::App& app, Context& ctx) {
   tri->excludes(err);
   cmd->add_flag("--json", args.json, "Print one JSON object");
   cmd->add_flag("--quiet", args.quiet, "Print nothing");
+  cmd->add_flag("--no-certify", args.no_certify,
+                "The mapping bound only: no certification (faster; with --error, the level the mapping proves)");
   cmd->callback([&ctx, tri] {
     args.has_triangles = tri->count() > 0;
     if (!args.has_triangles && args.error.empty()) throw UsageError("extract needs --triangles or --error");

@@ -30,6 +30,7 @@ LevelOptions level_options(const PmPart& p, const FileLevelOptions& o, uint64_t 
                                  : static_cast<uint32_t>((uint64_t{o.target_triangles} * n + total - 1) / total);
   }
   level.max_error = o.max_error;
+  level.certify = o.certify;
   if (o.max_error_of_diagonal < std::numeric_limits<double>::infinity())
     level.max_error = std::min(level.max_error, o.max_error_of_diagonal * scene_diagonal(p));
   return level;

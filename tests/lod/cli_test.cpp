@@ -270,6 +270,16 @@ TEST(LodCli, ExtractFromBlpmEqualsSimplifyAndExtractLod) {
   ASSERT_EQ(e.exit_code, 0) << e.out;
   const nlohmann::json j = nlohmann::json::parse(e.out);
   EXPECT_LE(j["bound"].get<double>(), 0.01 * 4.1);  // the torus's diagonal is < 4.1
+  EXPECT_TRUE(j["certified_bound"].is_number());
+  // --no-certify: the mapping's proof alone, and with --error the level it proves (finer).
+  const CliRun m = run_cli(
+      dir, "extract \"" + blpm.string() + "\" -o \"" + (dir / "m.obj").string() + "\" --error 1% --json --no-certify");
+  ASSERT_EQ(m.exit_code, 0) << m.out;
+  const nlohmann::json k = nlohmann::json::parse(m.out);
+  EXPECT_TRUE(k["certified_bound"].is_null());
+  EXPECT_EQ(k["bound"].get<double>(), k["mapping_bound"].get<double>());
+  EXPECT_LE(k["bound"].get<double>(), 0.01 * 4.1);
+  EXPECT_GE(k["triangles"].get<uint64_t>(), j["triangles"].get<uint64_t>());
 }
 
 }  // namespace
