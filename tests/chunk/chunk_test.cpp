@@ -11,19 +11,13 @@
 #include "chunk/chunk_file.h"
 #include "chunk/chunker.h"
 #include "chunk_test_util.h"
+#include "support/file_bytes.h"
 
 namespace boundlod::test {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 nlohmann::json manifest_of(const std::filesystem::path& dir) {
-  return nlohmann::json::parse(slurp(dir / "manifest.json"));
+  return nlohmann::json::parse(test::file_bytes(dir / "manifest.json"));
 }
 
 // Two components far apart (a torus and a sphere) so the grid has empty cells as well.
@@ -53,7 +47,7 @@ TEST(Chunks, EveryTriangleInExactlyOneChunkAndPositionsBitForBit) {
   std::vector<Corners> from_chunks;
   uint64_t total = 0;
   for (const auto& entry : manifest["chunks"]) {
-    const std::string bytes = slurp(out / entry["file"].get<std::string>());
+    const std::string bytes = test::file_bytes(out / entry["file"].get<std::string>());
     EXPECT_EQ(bytes.size(), entry["bytes"].get<uint64_t>());
     const detail::Chunk c = detail::decode_chunk("chunk", bytes);
     EXPECT_EQ(c.triangles.size(), entry["triangles"].get<uint64_t>());
@@ -122,7 +116,7 @@ TEST(Chunks, SameInputGivesByteIdenticalFilesInEveryVariant) {
       detail::chunk_mesh_file(input, out, {.memory_budget = 0, .max_chunk_triangles = kCap});
       std::map<std::string, std::string> files;
       for (const auto& e : std::filesystem::directory_iterator(out))
-        if (e.path().extension() == ".bin") files[e.path().filename().string()] = slurp(e.path());
+        if (e.path().extension() == ".bin") files[e.path().filename().string()] = test::file_bytes(e.path());
       if (reference.empty()) reference = files;
       EXPECT_GT(files.size(), 1u);
       EXPECT_TRUE(files == reference);

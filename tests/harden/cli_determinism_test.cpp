@@ -17,19 +17,13 @@
 #include "boundlod/generate.h"
 #include "boundlod/io.h"
 #include "io/blpm.h"
+#include "support/file_bytes.h"
 #include "support/models.h"
 
 namespace boundlod {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // `"path"` for the shell, and words joined by spaces (appends only: g++ 12's -Wrestrict misfires
 // on chains of std::string operator+ here).
@@ -54,8 +48,8 @@ std::string run_cli(const fs::path& dir, const std::string& args) {
   const fs::path out = dir / "stdout.txt";
   const std::string cmd = join({quoted(BOUNDLOD_CLI_PATH), args, ">", quoted(out), "2>&1"});
   const int status = std::system(cmd.c_str());
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << args << "\n" << read_bytes(out);
-  return read_bytes(out);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << args << "\n" << test::file_bytes(out);
+  return test::file_bytes(out);
 }
 
 Part part(const std::string& name, Mesh mesh, Vec3 offset) {
@@ -91,7 +85,7 @@ void expect_same_bytes(const fs::path& dir, const std::string& command, const st
     for (const std::string& suffix : suffixes) {
       const fs::path out = dir / (stem + suffix + ext);
       ASSERT_TRUE(fs::exists(out)) << out;
-      bytes += read_bytes(out);
+      bytes += test::file_bytes(out);
     }
     if (first.empty()) {
       first = bytes;
@@ -114,7 +108,7 @@ TEST(CliDeterminism, OutputsAreByteIdenticalAcrossRunsAndThreadCounts) {
   const std::string blpm = quoted(dir / "pm0.blpm");
   run_cli(dir, join({"extract", blpm, "-o", quoted(dir / "x0.obj"), "--triangles 900"}));
   run_cli(dir, join({"extract", blpm, "-o", quoted(dir / "x1.obj"), "--triangles 900"}));
-  EXPECT_TRUE(read_bytes(dir / "x0.obj") == read_bytes(dir / "x1.obj"));
+  EXPECT_TRUE(test::file_bytes(dir / "x0.obj") == test::file_bytes(dir / "x1.obj"));
   // The referee's parallel sampling: the same distances with 1 and 2 threads.
   const std::string lod = quoted(dir / "simplify0.obj");
   EXPECT_EQ(run_cli(dir, join({"measure", in, lod, "--json --samples 20000 --threads 1"})),

@@ -23,19 +23,13 @@
 #include "io/batch_write.h"
 #include "io/temp_output.h"
 #include "support/cli_run.h"
+#include "support/file_bytes.h"
 #include "support/models.h"
 
 namespace boundlod {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void write_bytes(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
 
@@ -80,7 +74,7 @@ TEST(OutputSafety, LinksPlantedAtTheOldTemporaryNameAreNotFollowed) {
         fs::create_symlink(victim, planted);
       write_with(writer, target);
       const std::string what = writer + (hard ? " (hard link)" : " (symlink)");
-      EXPECT_EQ(read_bytes(victim), "precious\n") << what;
+      EXPECT_EQ(test::file_bytes(victim), "precious\n") << what;
       EXPECT_FALSE(fs::is_symlink(target)) << what;
       EXPECT_TRUE(fs::is_regular_file(target)) << what;
       EXPECT_FALSE(fs::equivalent(target, victim)) << what;
@@ -124,7 +118,7 @@ TEST(OutputSafety, BatchPutsNothingInPlaceWhenOneTargetCannotBeReplaced) {
     detail::write_bytes_to(batch, dir / "b.txt", "new b\n");
     EXPECT_THROW(batch.commit(), InputError);
   }
-  EXPECT_EQ(read_bytes(dir / "a.txt"), "old a\n");
+  EXPECT_EQ(test::file_bytes(dir / "a.txt"), "old a\n");
   EXPECT_TRUE(fs::is_directory(dir / "b.txt"));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2);
 }
@@ -143,7 +137,7 @@ fs::path write_tetra_obj(const fs::path& dir, const std::string& name) {
 TEST(CliOutputs, AnOutputThatIsTheInputIsRefusedByEveryCommand) {
   const fs::path dir = test::temp_dir();
   const fs::path in = write_tetra_obj(dir, "m.obj");
-  const std::string original = read_bytes(in);
+  const std::string original = test::file_bytes(in);
   fs::create_directory(dir / "sub");
   fs::create_symlink(in, dir / "link.obj");
   fs::create_hard_link(in, dir / "hard.obj");
@@ -163,7 +157,7 @@ TEST(CliOutputs, AnOutputThatIsTheInputIsRefusedByEveryCommand) {
   EXPECT_NE(r.out.find("is the input"), std::string::npos) << r.out;
   // lod: the GLB, a level file, the report or its plot.
   const fs::path lod0 = write_tetra_obj(dir, "t_lod0.obj");
-  const std::string lod0_bytes = read_bytes(lod0);
+  const std::string lod0_bytes = test::file_bytes(lod0);
   for (const std::string& args :
        {"lod " + q(in) + " -o " + q(dir / "link.glb"), "lod " + q(lod0) + " -o " + q(dir / "t.obj") + " --levels 2",
         "lod " + q(lod0) + " -o " + q(dir / "t") + " --format obj --levels 2",
@@ -179,14 +173,14 @@ TEST(CliOutputs, AnOutputThatIsTheInputIsRefusedByEveryCommand) {
   }
   // extract: the .blpm it reads.
   ASSERT_EQ(run_cli(dir, "pm " + q(in) + " -o " + q(dir / "m.blpm")).exit_code, 0);
-  const std::string blpm = read_bytes(dir / "m.blpm");
+  const std::string blpm = test::file_bytes(dir / "m.blpm");
   fs::create_symlink(dir / "m.blpm", dir / "pm_link.obj");
   r = run_cli(dir, "extract " + q(dir / "m.blpm") + " -o " + q(dir / "pm_link.obj") + " --triangles 2");
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("is the input"), std::string::npos) << r.out;
-  EXPECT_EQ(read_bytes(dir / "m.blpm"), blpm);
-  EXPECT_EQ(read_bytes(in), original);
-  EXPECT_EQ(read_bytes(lod0), lod0_bytes);
+  EXPECT_EQ(test::file_bytes(dir / "m.blpm"), blpm);
+  EXPECT_EQ(test::file_bytes(in), original);
+  EXPECT_EQ(test::file_bytes(lod0), lod0_bytes);
 }
 
 // `--format` and the extension agree; an output extension no command writes is a usage error
@@ -236,8 +230,8 @@ TEST(CliOutputs, LodLevelsAreReplacedAllOrNone) {
   const CliRun r = run_cli(dir, "lod " + q(dir / "torus.obj") + " -o " + q(dir / "t.obj") + " --levels 3");
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("t_lod1.obj is a directory"), std::string::npos) << r.out;
-  EXPECT_EQ(read_bytes(dir / "t_lod0.obj"), "old level 0\n");
-  EXPECT_EQ(read_bytes(dir / "t_lod2.obj"), "old level 2\n");
+  EXPECT_EQ(test::file_bytes(dir / "t_lod0.obj"), "old level 0\n");
+  EXPECT_EQ(test::file_bytes(dir / "t_lod2.obj"), "old level 2\n");
   for (const auto& e : fs::directory_iterator(dir))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
 }

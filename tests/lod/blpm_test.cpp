@@ -17,6 +17,7 @@
 #include "io/blpm.h"
 #include "lod/lod_test_util.h"
 #include "support/blpm_bytes.h"
+#include "support/file_bytes.h"
 #include "support/models.h"
 
 namespace boundlod {
@@ -40,13 +41,6 @@ void expect_identical(const Mesh& a, const Mesh& b) {
   ASSERT_EQ(a.positions.size(), b.positions.size());
   for (size_t i = 0; i < a.positions.size(); ++i) ASSERT_TRUE(same_bits(a.positions[i], b.positions[i])) << i;
   EXPECT_EQ(a.triangles, b.triangles);
-}
-
-std::string read_bytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 void write_bytes(const std::filesystem::path& p, const std::string& bytes) {
@@ -80,7 +74,7 @@ TEST(Blpm, RoundTripExtractsBitIdenticalMeshes) {
     }
   }
   // Deterministic bytes: writing what was read gives the same file.
-  EXPECT_EQ(detail::encode_blpm(back), read_bytes(dir / "t.blpm"));
+  EXPECT_EQ(detail::encode_blpm(back), test::file_bytes(dir / "t.blpm"));
 }
 
 // Two spheres, a small one beside a big one: the small one vanishes (a removal step).

@@ -14,6 +14,7 @@
 #include "boundlod/io.h"
 #include "lod/gltf_read.h"
 #include "support/cli_run.h"
+#include "support/file_bytes.h"
 #include "support/models.h"
 
 namespace boundlod {
@@ -21,13 +22,6 @@ namespace {
 
 using test::CliRun;
 using test::run_cli;
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Quoted for the shell. (Built with append: GCC 12's -Wrestrict misfires on "\"" + string at -O3.)
 std::string q(const std::filesystem::path& p) {
@@ -98,7 +92,7 @@ TEST(LodCliOutput, NamesEveryFileWrittenWithin80Columns) {
     EXPECT_LE(l.size(), 80u) << l;
     rows += std::regex_search(l, std::regex("^ +[0-9]+ +[0-9]+ "));
   }
-  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "r.json"));
+  const nlohmann::json j = nlohmann::json::parse(test::file_bytes(dir / "r.json"));
   EXPECT_EQ(rows, j["parts"][0]["levels"].size()) << r.out;  // the table has every level
   EXPECT_GE(rows, 3u);
 
@@ -123,7 +117,7 @@ TEST(LodCliOutput, PlotTitleSaysMeasuredOnlyWithMeasure) {
       run_cli(dir, "lod " + q(torus) + " -o " + q(dir / "b.glb") + " --report " + q(dir / "b.json") + " --measure")
           .exit_code,
       0);
-  const std::string plain = slurp(dir / "a.svg"), measured = slurp(dir / "b.svg");
+  const std::string plain = test::file_bytes(dir / "a.svg"), measured = test::file_bytes(dir / "b.svg");
   EXPECT_NE(plain.find(">Guaranteed bound vs triangle count<"), std::string::npos);
   EXPECT_EQ(plain.find("measured"), std::string::npos);
   EXPECT_NE(measured.find(">Guaranteed bound and measured error vs triangle count<"), std::string::npos);
@@ -205,8 +199,8 @@ TEST(LodCliOutput, ProgressMovesInsideOnePart) {
   std::string escaped;
   for (char c : inner) escaped += c == '\'' ? std::string("'\\''") : std::string(1, c);
   const std::string cmd = "script -qefc '" + escaped + "' /dev/null > " + q(dir / "tty.txt") + " 2>&1 < /dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(dir / "tty.txt");
-  const std::string tty = slurp(dir / "tty.txt");
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << test::file_bytes(dir / "tty.txt");
+  const std::string tty = test::file_bytes(dir / "tty.txt");
   std::set<int> percents;
   for (const std::string& l : lines_of(tty)) {
     EXPECT_LE(l.size(), 80u) << l;

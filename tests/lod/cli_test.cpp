@@ -15,6 +15,7 @@
 #include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
 #include "support/cli_run.h"
+#include "support/file_bytes.h"
 #include "support/models.h"
 
 namespace boundlod {
@@ -22,13 +23,6 @@ namespace {
 
 using test::CliRun;
 using test::run_cli;
-
-std::string read_bytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // A torus as PLY (binary float32, so the CLI reads back exactly what the test simplifies).
 std::filesystem::path write_torus(const std::filesystem::path& dir, int n) {
@@ -94,7 +88,7 @@ TEST(LodCli, PartsVanishFromTheFarLevelsOfAScene) {
         dir, "lod \"" + (dir / "scene.obj").string() + "\" -o \"" + (dir / (name + ".glb")).string() +
                  "\" --quiet --measure --samples 20000 --report \"" + (dir / (name + ".json")).string() + "\"" + flags);
     ASSERT_EQ(r.exit_code, 0) << r.out;
-    const nlohmann::json j = nlohmann::json::parse(read_bytes(dir / (name + ".json")));
+    const nlohmann::json j = nlohmann::json::parse(test::file_bytes(dir / (name + ".json")));
     const auto& levels = j["scene_levels"];
     ASSERT_GE(levels.size(), 3u);
     EXPECT_EQ(levels[0]["parts_kept"], 20);
@@ -157,7 +151,7 @@ TEST(LodCli, PmAndExtractLetPartsVanish) {
                          "\" --json" + (keep ? " --keep-components" : ""));
     ASSERT_EQ(pm.exit_code, 0) << pm.out;
     EXPECT_EQ(nlohmann::json::parse(pm.out)["part_removals"].get<size_t>() > 0, !keep) << pm.out;
-    EXPECT_EQ(read_bytes(dir / (name + ".blpm"))[4], keep ? 3 : 5);
+    EXPECT_EQ(test::file_bytes(dir / (name + ".blpm"))[4], keep ? 3 : 5);
     const auto out = dir / (name + ".obj");
     const CliRun ex = run_cli(dir, "extract \"" + (dir / (name + ".blpm")).string() + "\" -o \"" + out.string() +
                                        "\" --triangles 300 --json");
@@ -181,7 +175,7 @@ TEST(LodCli, ReportHasEveryLevelWithMeasuredWithinTheBound) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("switch dist"), std::string::npos) << r.out;
   EXPECT_TRUE(std::filesystem::exists(dir / "t.glb"));
-  const nlohmann::json j = nlohmann::json::parse(read_bytes(dir / "r.json"));
+  const nlohmann::json j = nlohmann::json::parse(test::file_bytes(dir / "r.json"));
   ASSERT_EQ(j["parts"].size(), 1u);
   EXPECT_EQ(j["parts"][0]["name"], "torus");
   const auto& levels = j["parts"][0]["levels"];
@@ -196,7 +190,7 @@ TEST(LodCli, ReportHasEveryLevelWithMeasuredWithinTheBound) {
   EXPECT_EQ(levels[0]["switch_distance"], 0.0);
   EXPECT_TRUE(levels[0]["screen_coverage"].is_null());
   EXPECT_LE(j["total_triangles"].get<double>(), 2 * j["input_triangles"].get<double>());
-  const std::string svg = read_bytes(dir / "r.svg");
+  const std::string svg = test::file_bytes(dir / "r.svg");
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
   EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);  // the measured curve
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
@@ -263,7 +257,7 @@ TEST(LodCli, ExtractFromBlpmEqualsSimplifyAndExtractLod) {
     direct.parts.push_back({"torus", "", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, extract_lod(pm, n)});
     const auto expected = dir / ("lib_" + std::to_string(n) + ".ply");
     write_scene(expected, direct);
-    EXPECT_EQ(read_bytes(out), read_bytes(expected)) << n << " triangles";
+    EXPECT_EQ(test::file_bytes(out), test::file_bytes(expected)) << n << " triangles";
   }
   const CliRun e =
       run_cli(dir, "extract \"" + blpm.string() + "\" -o \"" + (dir / "e.obj").string() + "\" --error 1% --json");
