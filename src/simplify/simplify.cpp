@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -662,6 +663,19 @@ ProgressiveMesh so_far(const Simplifier& s, const ProgressiveMesh& partial, cons
   return pm;
 }
 
+// The loop to max_error, stopping on the way at each stage while go_on, shown the progressive
+// mesh so far (`snapshot`), says to run on (bound order only: GreedyOptions::stages).
+void run_stages(Simplifier& s, SimplifyResult& r, const GreedyOptions& greedy,
+                const std::function<ProgressiveMesh()>& snapshot) {
+  const double limit = greedy.user.max_error;
+  if (greedy.user.order == Order::Bound && greedy.go_on)
+    for (double stage : greedy.stages) {
+      if (!(stage < limit)) break;
+      if (!s.run_to(stage, r) || !greedy.go_on(snapshot())) return;
+    }
+  s.run_to(limit, r);
+}
+
 }  // namespace
 
 SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
@@ -700,15 +714,8 @@ SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& greedy) {
   release_free_memory();
   SimplifyResult r;
   s->begin(r);
-  bool more = true;
-  if (options.order == Order::Bound && greedy.go_on)
-    for (double stage : greedy.stages) {
-      if (!(stage < options.max_error)) break;
-      more = s->run_to(stage, r) &&
-             greedy.go_on(so_far(*s, r.pm, order, input, options, split_is_identity ? nullptr : p.get()));
-      if (!more) break;
-    }
-  if (more) s->run_to(options.max_error, r);
+  run_stages(*s, r, greedy,
+             [&] { return so_far(*s, r.pm, order, input, options, split_is_identity ? nullptr : p.get()); });
   s->finish(r);
   Steps steps = s->take_steps();
   s.reset();
