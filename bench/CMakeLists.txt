@@ -39,3 +39,9 @@ endif()
 add_executable(boundlod_bench_chunk chunk_bench.cpp)
 target_include_directories(boundlod_bench_chunk PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(boundlod_bench_chunk PRIVATE boundlod boundlod_options fmt::fmt)
+
+# region: the referee on seeded boxes of an input larger than memory (streamed) against its LOD;
+# bench/chunk_huge.sh.
+add_executable(boundlod_bench_region region_measure.cpp)
+target_include_directories(boundlod_bench_region PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(boundlod_bench_region PRIVATE boundlod boundlod_options fmt::fmt)

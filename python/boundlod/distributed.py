@@ -82,7 +82,7 @@ def _dask_runner(client):
 
 def simplify(path, out, *, error=None, triangles=None, memory="1GiB", client=None, work_dir=None,
              chunk_triangles=0, core_triangles=0, certify=True, keep_components=False, threads=0,
-             run_task_files=None):
+             order="bound", run_task_files=None):
     """Simplify the PLY or OBJ file `path` in chunks and write the LOD to `out` (.ply / .obj).
 
     Arguments:
@@ -91,6 +91,7 @@ def simplify(path, out, *, error=None, triangles=None, memory="1GiB", client=Non
       triangles: stop once the LOD has at most this many. At least one of the two.
       memory: what one task may use (bytes, or "4GiB"): the chunks are sized by it (284 bytes
         per triangle in core) and the final certification is done only when the whole input fits.
+        The local threads start a task only while the running ones' inputs fit it together.
       client: a dask.distributed Client whose workers run every pass's tasks (they need this
         boundlod importable and `work_dir` on a filesystem they share). None: local threads.
       work_dir: the folder for the chunks and every pass's files (kept). None: a fresh folder
@@ -100,6 +101,8 @@ def simplify(path, out, *, error=None, triangles=None, memory="1GiB", client=Non
       certify: each task's bound is the smaller of its mapping bound and its certified distance.
       keep_components: keep every connected component in the last pass.
       threads: local threads without a client (0: every core).
+      order: which edge every task tries next, "bound", "estimate" or "quadric" (as `simplify
+        --order`, docs/speed.md); the task files carry it, so every worker runs the same.
       run_task_files: instead of a client, any scheduler: a callable given each pass's task
         files (a list of str), returning once run_chunk_task_file has run every one of them.
 
@@ -129,7 +132,7 @@ def simplify(path, out, *, error=None, triangles=None, memory="1GiB", client=Non
             _os.path.join(work, "chunks"), _os.path.join(work, "work"), target_path,
             triangles=target, error=limit, certify=bool(certify), keep_components=bool(keep_components),
             threads=_count(threads, "threads"), memory_budget=budget,
-            core_triangles=_count(core_triangles, "core_triangles"),
+            core_triangles=_count(core_triangles, "core_triangles"), order=str(order),
             run_task_files=run_task_files)
     finally:
         if own:

@@ -74,6 +74,10 @@ std::string run_chunk_task_file(const std::string& path) {
 std::string simplify_chunked(const std::string& chunk_dir, const std::string& work_dir, const std::string& output,
                              const ChunkedArgs& args, py::object run_task_files) {
   if (args.threads < 0) throw py::value_error("threads must be >= 0 (0: every core)");
+  const Order order = args.order == "quadric"    ? Order::Quadric
+                      : args.order == "estimate" ? Order::Estimate
+                      : args.order == "bound"    ? Order::Bound
+                                              : throw py::value_error("order must be 'bound', 'estimate' or 'quadric'");
   detail::PipelineOptions options{
       .target_triangles =
           args.triangles < 0 ? 0u : static_cast<uint32_t>(std::min<long long>(args.triangles, UINT32_MAX)),
@@ -81,6 +85,7 @@ std::string simplify_chunked(const std::string& chunk_dir, const std::string& wo
       .certify = args.certify,
       .keep_components = args.keep_components,
       .threads = args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
+      .order = order,
       .core_triangles = args.core_triangles,
       .memory_budget = args.memory_budget,
       .run_task_files = python_scheduler(std::move(run_task_files))};

@@ -27,6 +27,7 @@ struct ChunkedArgs {
   int threads = 0;  // local threads when run_task_files is None (0: every core)
   uint64_t memory_budget = uint64_t{1} << 30;
   uint64_t core_triangles = 0;  // PipelineOptions::core_triangles (0: from the budget)
+  std::string order = "bound";  // "bound", "estimate" or "quadric" (PipelineOptions::order)
 };
 
 // run_pipeline over `chunk_dir`, scratch in `work_dir`, then the final mesh written to `output`

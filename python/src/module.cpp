@@ -168,19 +168,20 @@ void bind_chunked(py::module_& m) {
       "_simplify_chunked",
       [](const std::string& chunk_dir, const std::string& work_dir, const std::string& output, long long triangles,
          py::object error, bool certify, bool keep_components, int threads, uint64_t memory_budget,
-         uint64_t core_triangles, py::object run_task_files) {
+         uint64_t core_triangles, const std::string& order, py::object run_task_files) {
         const ChunkedArgs a{.triangles = triangles,
                             .error = error_limit(error),
                             .certify = certify,
                             .keep_components = keep_components,
                             .threads = threads,
                             .memory_budget = memory_budget,
-                            .core_triangles = core_triangles};
+                            .core_triangles = core_triangles,
+                            .order = order};
         return simplify_chunked(chunk_dir, work_dir, output, a, std::move(run_task_files));
       },
       py::arg("chunk_dir"), py::arg("work_dir"), py::arg("output"), py::kw_only(), py::arg("triangles"),
       py::arg("error"), py::arg("certify"), py::arg("keep_components"), py::arg("threads"), py::arg("memory_budget"),
-      py::arg("core_triangles"), py::arg("run_task_files"));
+      py::arg("core_triangles"), py::arg("order"), py::arg("run_task_files"));
 }
 
 void bind_functions(py::module_& m) {

@@ -9,6 +9,7 @@
 #include "boundlod/certify.h"
 #include "boundlod/error.h"
 #include "boundlod/io.h"
+#include "boundlod/pm_file.h"
 #include "boundlod/simplify.h"
 #include "io/readers.h"
 #include "mesh/index.h"
@@ -108,6 +109,51 @@ double bound_of(const nlohmann::json& j) {
 
 std::string slurp(const std::filesystem::path& file) { return load_source(file).bytes; }
 
+const char* order_name(Order o) {
+  return o == Order::Quadric ? "quadric" : o == Order::Estimate ? "estimate" : "bound";
+}
+Order order_of(const std::string& name, const std::filesystem::path& file) {
+  for (Order o : {Order::Bound, Order::Estimate, Order::Quadric})
+    if (name == order_name(o)) return o;
+  throw InputError(file.string(), "order", "'" + name + "' is not bound, estimate or quadric");
+}
+
+// A probe's continuum as a .blpm of one part, named by the run's stop reason (which the cut
+// reports when the threshold lies past the run's end).
+void write_continuum(const std::filesystem::path& file, ProgressiveMesh pm, const std::string& stop) {
+  PmFile f;
+  f.parts.resize(1);
+  f.parts[0].name = stop;
+  f.parts[0].pm = std::move(pm);
+  write_pm_file(file, f);
+}
+
+// What simplify_greedy would return for the task, cut from its probe's continuum: the level
+// extract_level picks within max_error (stored at float64, not certified: the task certifies it
+// below). In bound order the rerun is this prefix: its loop stops at the first collapse over the
+// limit, and the bounds are a running maximum, so the steps within it are the probe's first ones.
+SimplifyResult cut_continuum(const ChunkTask& task, std::string& stop) {
+  PmFile f = read_pm_file(task.continuum);
+  if (f.parts.size() != 1) throw InputError(task.continuum.string(), "", "not a probe's continuum (one part)");
+  SimplifyResult r;
+  r.pm = std::move(f.parts[0].pm);
+  Level level = extract_level(r.pm, {.target_triangles = 0,
+                                     .max_error = task.max_error,
+                                     .precision = Precision::Float64,
+                                     .bake = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1},
+                                     .uv_lipschitz = 0,
+                                     .certify = false,
+                                     .certify_target = nullptr});
+  stop = level.steps < r.pm.collapses.size() ? stop_reason_name(StopReason::ErrorLimit) : f.parts[0].name;
+  r.steps = level.steps;
+  r.triangles = level.triangles;
+  r.mapping_bound = level.mapping_bound;
+  r.certified_bound = level.certified_bound;
+  r.bound = level.bound;
+  r.mesh = std::move(level.mesh);
+  return r;
+}
+
 }  // namespace
 
 Chunk join_chunks(const std::vector<Chunk>& parts) {
@@ -138,6 +184,7 @@ ChunkTaskRecord run_chunk_task(const ChunkTask& task) {
                                 .max_error = task.max_error,
                                 .precision = Precision::Float64,  // chunk files keep float64
                                 .certify = task.certify && task.search && !task.probe,
+                                .order = task.order,
                                 .keep_components = task.keep_components},
                        .research = {}};
   greedy.locked.assign(joined.positions.size(), 0);
@@ -147,12 +194,14 @@ ChunkTaskRecord run_chunk_task(const ChunkTask& task) {
     if (it != joined.global_ids.end() && *it == g)
       greedy.locked[it - joined.global_ids.begin()] = 1, ++rec.locked_vertices;
   }
-  SimplifyResult r = simplify_greedy(mesh_of(joined), greedy);
-  rec.stop = stop_reason_name(r.stop);
+  const bool cut = !task.probe && !task.continuum.empty();
+  SimplifyResult r = cut ? cut_continuum(task, rec.stop) : simplify_greedy(mesh_of(joined), greedy);
+  if (!cut) rec.stop = stop_reason_name(r.stop);
   if (task.probe) {
     rec.curve = curve_of(r.pm, r.steps);
     rec.triangles = r.triangles, rec.collapses = r.steps, rec.bound = rec.mapping_bound = r.mapping_bound;
     rec.source = "probe";
+    if (!task.continuum.empty()) write_continuum(task.continuum, std::move(r.pm), rec.stop);
     write_file_atomically(task.record, record_json(rec));
     return rec;
   }
@@ -231,7 +280,9 @@ std::string task_json(const ChunkTask& t) {
       {"certify", t.certify},
       {"search", t.search},
       {"keep_components", t.keep_components},
+      {"order", order_name(t.order)},
       {"probe", t.probe},
+      {"continuum", t.continuum.string()},
   };
   return j.dump(1) + "\n";
 }
@@ -251,7 +302,9 @@ ChunkTask read_task_file(const std::filesystem::path& file) {
     t.certify = j.at("certify").get<bool>();
     t.search = j.at("search").get<bool>();
     t.keep_components = j.at("keep_components").get<bool>();
+    t.order = order_of(j.at("order").get<std::string>(), file);
     t.probe = j.at("probe").get<bool>();
+    t.continuum = j.at("continuum").get<std::string>();
     return t;
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file.string(), "", std::string("not a chunk task: ") + e.what());

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "boundlod/simplify.h"
 #include "chunk/chunk_file.h"
 
 namespace boundlod::detail {
@@ -32,9 +33,15 @@ struct ChunkTask {
   // reaches, certified as it is (a pass that picks its error threshold from the probes' curves).
   bool search = true;
   bool keep_components = true;  // a component cut by a chunk border is no component of the model
+  Order order = Order::Bound;   // the greedy order (simplify.h, docs/speed.md)
   // Only the curve: the run's mapping bound against its triangles (the record's `curve`), no
   // chunk file and no certification. The pipeline picks one error threshold for a pass from them.
   bool probe = false;
+  // A probe: where its whole continuum is written (.blpm; empty: not kept). Any other task: the
+  // probe's continuum to cut at max_error instead of simplifying again (the same inputs, locks and
+  // order; empty: simplify). Same files as the rerun in bound order (tests/chunk/pipeline_test.cpp);
+  // in the cheap orders the rerun would skip past edges over the limit, the cut stops at the first.
+  std::filesystem::path continuum{};
 };
 
 // What the record file holds. `bound` is a proven upper bound of the two-sided Hausdorff distance

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -107,18 +109,35 @@ std::filesystem::path pass_dir(const std::filesystem::path& work, uint32_t k) {
 }
 std::string group_name(uint32_t g, const char* ext) { return fmt::format("group_{:06}{}", g, ext); }
 
-// Runs tasks[i] for every i on up to `threads` threads; the first failure (in task order) is rethrown.
-std::vector<ChunkTaskRecord> run_tasks(const std::vector<ChunkTask>& tasks, int threads) {
-  std::vector<ChunkTaskRecord> records(tasks.size());
+// Runs tasks[i] for every i on up to `threads` threads, started in order, each once the memory
+// gate admits its bytes[i]; the first failure (in task order) is rethrown. Returns the gate's peak.
+uint64_t run_tasks(const std::vector<ChunkTask>& tasks, const std::vector<uint64_t>& bytes, int threads,
+                   uint64_t budget, std::vector<ChunkTaskRecord>& records) {
+  records.assign(tasks.size(), {});
   std::vector<std::exception_ptr> errors(tasks.size());
-  std::atomic<size_t> next{0};
+  std::mutex mutex;
+  std::condition_variable changed;
+  MemoryGate gate(budget);
+  size_t next = 0;
   auto work = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < tasks.size();) {
+    while (true) {
+      size_t i = 0;
+      {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return next >= tasks.size() || gate.try_start(bytes[next]); });
+        if (next >= tasks.size()) return;
+        i = next++;
+      }
       try {
         records[i] = run_chunk_task(tasks[i]);
       } catch (...) {
         errors[i] = std::current_exception();
       }
+      {
+        const std::lock_guard lock(mutex);
+        gate.finish(bytes[i]);
+      }
+      changed.notify_all();
     }
   };
   std::vector<std::thread> pool;
@@ -128,7 +147,7 @@ std::vector<ChunkTaskRecord> run_tasks(const std::vector<ChunkTask>& tasks, int 
   for (auto& t : pool) t.join();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
-  return records;
+  return gate.peak();
 }
 
 // The task file plan_tasks wrote for a task: task_N.json beside group_N.json (probes: .probe.json).
@@ -137,8 +156,14 @@ std::filesystem::path task_file_of(const ChunkTask& t) {
 }
 
 // On the local threads, or by the options' scheduler from the task files and then the records.
-std::vector<ChunkTaskRecord> run_pass_tasks(const std::vector<ChunkTask>& tasks, const PipelineOptions& options) {
-  if (!options.run_task_files) return run_tasks(tasks, options.threads);
+// `peak`: raised to the memory gate's peak (local threads only).
+std::vector<ChunkTaskRecord> run_pass_tasks(const std::vector<ChunkTask>& tasks, const std::vector<uint64_t>& bytes,
+                                            const PipelineOptions& options, uint64_t& peak) {
+  if (!options.run_task_files) {
+    std::vector<ChunkTaskRecord> records;
+    peak = std::max(peak, run_tasks(tasks, bytes, options.threads, options.memory_budget, records));
+    return records;
+  }
   std::vector<std::filesystem::path> files;
   for (const ChunkTask& t : tasks) {
     std::error_code ec;  // a record left by an earlier run must not stand in for a task not run
@@ -183,7 +208,9 @@ struct PassContext {
 // What one group of the pass may keep at most: what the next merge can hold in core, shared by
 // the `siblings` that join there (the memory budget's cap, kSimplifyBytesPerTriangle each).
 uint64_t core_cap(const PipelineOptions& o) {
-  return std::max<uint64_t>(1, o.core_triangles ? o.core_triangles : o.memory_budget / kSimplifyBytesPerTriangle);
+  const uint64_t shares = std::max<uint32_t>(o.concurrent_tasks, 1);
+  return std::max<uint64_t>(1,
+                            o.core_triangles ? o.core_triangles : o.memory_budget / kSimplifyBytesPerTriangle / shares);
 }
 uint32_t fits_in_core(const PassContext& cx, uint32_t siblings) {
   const uint64_t cap = core_cap(cx.options);
@@ -213,19 +240,22 @@ std::vector<ChunkTask> plan_tasks(const PassContext& cx, uint32_t k, const std::
   const bool last = k == cx.last;
   std::vector<ChunkTask> tasks;
   for (uint32_t g = 0; g < groups.size(); ++g) {
-    ChunkTask t{.inputs = {},
-                .locked = groups[g].locked,
-                .output = dir / group_name(g, ".bin"),
-                .record = dir / group_name(g, probe ? ".probe.json" : ".json"),
-                // A triangle target's earlier passes stop at a threshold instead (run_pass).
-                .target_triangles = last                               ? cx.options.target_triangles
-                                    : cx.options.target_triangles == 0 ? fits_in_core(cx, siblings[g])
-                                                                       : 0,
-                .max_error = pass_limit(cx.error_net, k, cx.last + 1, cx.spent),
-                .certify = cx.options.certify,
-                .search = last || cx.options.target_triangles == 0,
-                .keep_components = groups.size() > 1 || cx.options.keep_components,
-                .probe = probe};
+    ChunkTask t{
+        .inputs = {},
+        .locked = groups[g].locked,
+        .output = dir / group_name(g, ".bin"),
+        .record = dir / group_name(g, probe ? ".probe.json" : ".json"),
+        // A triangle target's earlier passes stop at a threshold instead (run_pass).
+        .target_triangles = last                               ? cx.options.target_triangles
+                            : cx.options.target_triangles == 0 ? fits_in_core(cx, siblings[g])
+                                                               : 0,
+        .max_error = pass_limit(cx.error_net, k, cx.last + 1, cx.spent),
+        .certify = cx.options.certify,
+        .search = last || cx.options.target_triangles == 0,
+        .keep_components = groups.size() > 1 || cx.options.keep_components,
+        .order = cx.options.order,
+        .probe = probe,
+        .continuum = probe && !cx.options.rerun_probes ? dir / group_name(g, ".probe.blpm") : std::filesystem::path()};
     // The previous groups nest in this one (cell >> 1): those whose chunks it covers.
     for (size_t p = 0; p < prev.files.size(); ++p)
       if (std::includes(groups[g].chunks.begin(), groups[g].chunks.end(), prev.chunks[p].begin(), prev.chunks[p].end()))
@@ -264,15 +294,31 @@ double pick_threshold(const std::vector<ChunkTaskRecord>& probes, double keep) {
   return it == bounds.end() ? std::numeric_limits<double>::infinity() : *it;
 }
 
+// Per task, the memory its input needs in core (kSimplifyBytesPerTriangle per triangle): what the
+// local threads' memory gate admits.
+std::vector<uint64_t> task_bytes(const std::vector<ChunkTask>& tasks, const Previous& prev) {
+  std::map<std::filesystem::path, uint64_t> triangles;
+  for (size_t p = 0; p < prev.files.size(); ++p) triangles[prev.files[p]] = prev.triangles[p];
+  std::vector<uint64_t> bytes;
+  bytes.reserve(tasks.size());
+  for (const ChunkTask& t : tasks) {
+    uint64_t sum = 0;
+    for (const auto& f : t.inputs) sum += triangles.at(f);
+    bytes.push_back(sum * kSimplifyBytesPerTriangle);
+  }
+  return bytes;
+}
+
 // One pass: planned, run on threads, gathered; `prev` becomes this pass's output. With a
 // triangle target before the last pass: only as far as the next merge needs to fit in core
 // (the cap per group of the next pass, never below the target), in one bound order across the
 // groups: probes first, then every task stopped at the threshold picked from their curves.
 PassReport run_pass(const PassContext& cx, uint32_t k, Previous& prev) {
   const std::vector<Group> groups = plan_groups(cx.manifest, k);
-  PassReport pass{.level = k, .triangles_in = 0, .triangles_out = 0, .bound = 0, .groups = {}};
+  PassReport pass{.level = k, .triangles_in = 0, .triangles_out = 0, .bound = 0, .peak_task_bytes = 0, .groups = {}};
   for (uint64_t t : prev.triangles) pass.triangles_in += t;
   std::vector<ChunkTask> tasks = plan_tasks(cx, k, groups, prev, false);
+  const std::vector<uint64_t> bytes = task_bytes(tasks, prev);
   const double target = cx.options.target_triangles;
   if (k < cx.last && target > 0) {
     const double total = static_cast<double>(pass.triangles_in);
@@ -282,8 +328,10 @@ PassReport run_pass(const PassContext& cx, uint32_t k, Previous& prev) {
     if (keep >= total) {
       pass.threshold = 0;  // nothing to remove yet: collapses of a zero bound only
     } else {
-      probes = run_pass_tasks(plan_tasks(cx, k, groups, prev, true), cx.options);
+      const std::vector<ChunkTask> probe_tasks = plan_tasks(cx, k, groups, prev, true);
+      probes = run_pass_tasks(probe_tasks, bytes, cx.options, pass.peak_task_bytes);
       pass.threshold = pick_threshold(probes, keep);
+      for (size_t g = 0; g < tasks.size(); ++g) tasks[g].continuum = probe_tasks[g].continuum;  // cut, not rerun
     }
     for (ChunkTask& t : tasks) {
       t.max_error = std::min(t.max_error, pass.threshold);
@@ -291,7 +339,11 @@ PassReport run_pass(const PassContext& cx, uint32_t k, Previous& prev) {
                             task_json(t));
     }
   }
-  const std::vector<ChunkTaskRecord> records = run_pass_tasks(tasks, cx.options);
+  const std::vector<ChunkTaskRecord> records = run_pass_tasks(tasks, bytes, cx.options, pass.peak_task_bytes);
+  for (const ChunkTask& t : tasks) {  // the probes' continua are cut: a 100 M input's would fill a disk
+    std::error_code ec;
+    if (!t.continuum.empty()) std::filesystem::remove(t.continuum, ec);
+  }
   prev = {};
   for (size_t g = 0; g < groups.size(); ++g) {
     pass.groups.push_back({.cell = {groups[g].cell[0], groups[g].cell[1], groups[g].cell[2]},
@@ -333,6 +385,14 @@ void finish(const Manifest& m, const Previous& last, const PipelineOptions& opti
 }
 
 }  // namespace
+
+bool MemoryGate::try_start(uint64_t bytes) {
+  if (tasks_ > 0 && (bytes > budget_ || running_ > budget_ - bytes)) return false;
+  ++tasks_, running_ += bytes, peak_ = std::max(peak_, running_);
+  return true;
+}
+
+void MemoryGate::finish(uint64_t bytes) { --tasks_, running_ -= bytes; }
 
 PipelineReport run_pipeline(const std::filesystem::path& chunk_dir, const std::filesystem::path& work_dir,
                             const PipelineOptions& options) {

@@ -35,18 +35,28 @@ struct PipelineOptions {
   double max_error = std::numeric_limits<double>::infinity();
   bool certify = true;           // each task's own, and the final mesh in core when it fits
   bool keep_components = false;  // in the last pass (one chunk); earlier passes always keep them
-  int threads = 1;               // tasks run at once
-  // The most triangles one task may hold in core (0: memory_budget / kSimplifyBytesPerTriangle).
-  // A pass before the last reduces only as far as the next merge needs to fit it.
+  int threads = 1;               // tasks run at once, at most (and within memory_budget, below)
+  Order order = Order::Bound;    // every task's greedy order (simplify.h)
+  // The most triangles one task may hold in core (0: memory_budget / kSimplifyBytesPerTriangle /
+  // concurrent_tasks). A pass before the last reduces only as far as the next merge needs to fit it.
   uint64_t core_triangles = 0;
-  // The final certification loads the original whole: only when its triangles × 284 bytes
-  // (kSimplifyBytesPerTriangle) fit this.
+  // The whole process's budget (bytes): the local threads start a task only while the running
+  // tasks' inputs × kSimplifyBytesPerTriangle stay within it (or none runs: a task larger than
+  // the budget runs alone). The final certification loads the original whole: only when its
+  // triangles × 284 bytes fit it.
   uint64_t memory_budget = uint64_t{1} << 30;
+  // How many tasks the plan lets share memory_budget (the CLI: --threads): each task is planned
+  // within memory_budget / concurrent_tasks. A plan, so the files depend on it and not on `threads`.
+  uint32_t concurrent_tasks = 1;
   // Another scheduler (Dask, python/boundlod/distributed.py): when set, a pass's tasks are not
   // run on `threads` but handed over as their task files (task_N.json, chunk_task.h's
   // read_task_file), all of the pass at once; it returns once every task has written its record,
   // which run_pipeline then reads back (read_record_file). Exceptions propagate.
   std::function<void(const std::vector<std::filesystem::path>& task_files)> run_task_files{};
+  // A triangle target's tasks after the probes: simplify again to the threshold instead of
+  // cutting the probe's continuum there (chunk_task.h `continuum`). The same files in bound
+  // order, twice the time: kept for the test that says so.
+  bool rerun_probes = false;
 };
 
 struct GroupReport {
@@ -64,6 +74,10 @@ struct PassReport {
   // With a triangle target before the last pass: the one mapping-bound threshold its groups
   // stopped at (picked from probes, pipeline.cpp); +inf otherwise.
   double threshold = std::numeric_limits<double>::infinity();
+  // The largest sum of the running tasks' estimated memory (input triangles × 284 bytes) seen
+  // when a task started on the local threads (probes included): within memory_budget unless one
+  // task alone exceeds it. 0 with run_task_files.
+  uint64_t peak_task_bytes = 0;
   std::vector<GroupReport> groups{};
 };
 
@@ -77,6 +91,21 @@ struct PipelineReport {
   double bound = 0;      // min(composed_bound + rounding, certified_bound)
   std::string source{};  // "composed" or "certified"
   Mesh mesh{};           // the final mesh (float64 positions; written as float32)
+};
+
+// The local threads' admission rule (run_pipeline): a task of `bytes` may start while the running
+// tasks' bytes plus its own stay within the budget, or when nothing runs. Not thread-safe itself.
+class MemoryGate {
+ public:
+  explicit MemoryGate(uint64_t budget) : budget_(budget) {}
+  bool try_start(uint64_t bytes);  // true: started (counted until finish)
+  void finish(uint64_t bytes);
+  uint64_t running() const { return running_; }
+  uint64_t peak() const { return peak_; }  // the largest `running` after a start
+
+ private:
+  uint64_t budget_, running_ = 0, peak_ = 0;
+  uint32_t tasks_ = 0;
 };
 
 // Runs the passes over the chunks of `chunk_dir` (chunker.h's manifest), writing each pass to

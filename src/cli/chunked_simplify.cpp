@@ -121,21 +121,28 @@ uint64_t listed_faces(const std::string& input) {
 void run_chunked(const ChunkedArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const ScratchFolder scratch{std::filesystem::path(args.output + fmt::format(".boundlod-{}", ::getpid()))};
+  const int threads = args.threads > 0 ? args.threads : static_cast<int>(std::thread::hardware_concurrency());
+  // --memory bounds the process: `threads` tasks run at once, so each chunk (and each task of
+  // the plan) gets its share; the pipeline's gate keeps the running tasks within the whole.
+  const uint64_t share = args.memory / detail::kSimplifyBytesPerTriangle / static_cast<uint64_t>(std::max(threads, 1));
   const detail::ChunkReport chunks = detail::chunk_mesh_file(
-      args.input, scratch.path / "chunks", {.memory_budget = args.memory, .max_chunk_triangles = args.chunk_triangles});
+      args.input, scratch.path / "chunks",
+      {.memory_budget = args.memory,
+       .max_chunk_triangles = args.chunk_triangles ? args.chunk_triangles : std::max<uint64_t>(share, 1)});
   const nlohmann::json manifest =
       nlohmann::json::parse(std::ifstream(scratch.path / "chunks" / "manifest.json", std::ios::binary));
   Vec3 lo, hi;
   for (int a = 0; a < 3; ++a) lo[a] = manifest["bbox_min"][a], hi[a] = manifest["bbox_max"][a];
   const double diagonal =
       std::sqrt((hi.x - lo.x) * (hi.x - lo.x) + (hi.y - lo.y) * (hi.y - lo.y) + (hi.z - lo.z) * (hi.z - lo.z));
-  detail::PipelineOptions options{
-      .target_triangles = args.triangles,
-      .max_error = std::numeric_limits<double>::infinity(),
-      .certify = !args.no_certify,
-      .keep_components = args.keep_components,
-      .threads = args.threads > 0 ? args.threads : static_cast<int>(std::thread::hardware_concurrency()),
-      .memory_budget = args.memory};
+  detail::PipelineOptions options{.target_triangles = args.triangles,
+                                  .max_error = std::numeric_limits<double>::infinity(),
+                                  .certify = !args.no_certify,
+                                  .keep_components = args.keep_components,
+                                  .threads = threads,
+                                  .order = args.order,
+                                  .memory_budget = args.memory,
+                                  .concurrent_tasks = static_cast<uint32_t>(std::max(threads, 1))};
   if (!args.error.empty()) options.max_error = error_in_units(parse_error_spec(args.error, "--error"), diagonal);
   if (args.ratio > 0)
     options.target_triangles =

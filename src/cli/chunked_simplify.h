@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "boundlod/simplify.h"
+
 namespace boundlod::cli {
 
 // "4GiB", "512MiB", "1.5GB", "300000000" (bytes): KiB/MiB/GiB/TiB are powers of 1024, kB/MB/GB/TB
@@ -21,7 +23,8 @@ struct ChunkedArgs {
   double ratio = 0;
   bool json = false, keep_components = false, no_certify = false;
   int threads = 0;
-  uint64_t memory = 0;           // the budget (bytes)
+  Order order = Order::Bound;
+  uint64_t memory = 0;           // the budget of the whole process (bytes)
   uint64_t chunk_triangles = 0;  // 0: memory / 284
 };
 

@@ -64,6 +64,7 @@ bool run_chunked_if_needed(const SimplifyArgs& args) {
                .keep_components = args.keep_components,
                .no_certify = args.no_certify,
                .threads = args.threads,
+               .order = order_named(args.order),
                .memory = budget,
                .chunk_triangles = args.chunk_triangles});
   return true;

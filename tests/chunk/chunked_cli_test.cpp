@@ -20,16 +20,19 @@ std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-TEST(ChunkedCli, ForcedChunksBoundHoldsAndOutputIsTheSameWhateverTheThreads) {
+// --memory is the whole process's, shared by the --threads tasks run at once: 400 kB on one thread
+// and 800 kB on two plan the same tasks (the same share each), so the files are the same.
+TEST(ChunkedCli, ForcedChunksBoundHoldsAndOutputIsTheSameForTheSameShare) {
   const std::filesystem::path dir = temp_dir();
   const Mesh m = make_wrinkled_torus(50);  // 5,000 triangles
   const auto input = write_variant(dir, "torus", m.positions, faces_of(m), Variant::PlyLittle);
   std::string out[2];
   for (int threads = 1; threads <= 2; ++threads) {
     const auto output = dir / ("out" + std::to_string(threads) + ".ply");
-    const CliRun run = run_cli(dir, "simplify \"" + input.string() + "\" -o \"" + output.string() +
-                                        "\" --ratio 0.1 --chunk-triangles 600 --memory 400kB --json --threads " +
-                                        std::to_string(threads));
+    const CliRun run =
+        run_cli(dir, "simplify \"" + input.string() + "\" -o \"" + output.string() +
+                         "\" --ratio 0.1 --chunk-triangles 600 --memory " + std::to_string(400 * threads) +
+                         "kB --json --threads " + std::to_string(threads));
     ASSERT_EQ(run.exit_code, 0) << run.out;
     const nlohmann::json j = nlohmann::json::parse(run.out);
     EXPECT_GT(j["passes"].size(), 1u);

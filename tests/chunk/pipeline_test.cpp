@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "boundlod/error.h"
 #include "boundlod/generate.h"
 #include "boundlod/measure.h"
@@ -107,13 +109,21 @@ TEST(ChunkTask, TaskFileRoundTrips) {
                             .target_triangles = 12,
                             .max_error = 0.25,
                             .certify = false,
-                            .keep_components = true};
+                            .keep_components = true,
+                            .order = Order::Quadric,
+                            .probe = true,
+                            .continuum = "o.probe.blpm"};
   const std::filesystem::path dir = temp_dir();
   const auto file = write_file(dir, "task.json", detail::task_json(t));
   const detail::ChunkTask u = detail::read_task_file(file);
   EXPECT_EQ(detail::task_json(u), detail::task_json(t));
   EXPECT_EQ(u.locked, t.locked);
   EXPECT_EQ(u.max_error, 0.25);
+  EXPECT_EQ(u.order, Order::Quadric);
+  EXPECT_EQ(u.continuum, "o.probe.blpm");
+  auto j = nlohmann::json::parse(detail::task_json(t));
+  j["order"] = "fastest";
+  EXPECT_THROW(detail::read_task_file(write_file(dir, "bad.json", j.dump())), InputError);
 }
 
 // The bound at every level: each pass against its own input, the running sum against the original.
@@ -258,6 +268,99 @@ TEST(ChunkPipeline, TaskFilesNotRunIsAnError) {
                                      .core_triangles = 800,
                                      .run_task_files = [](const std::vector<std::filesystem::path>&) {}}),
                InputError);
+}
+
+// The memory gate of the local threads: a task starts while the running ones and it fit the
+// budget, or alone.
+TEST(ChunkPipeline, MemoryGateAdmitsWithinTheBudget) {
+  detail::MemoryGate gate(100);
+  EXPECT_TRUE(gate.try_start(60));
+  EXPECT_FALSE(gate.try_start(41));
+  EXPECT_TRUE(gate.try_start(40));
+  EXPECT_EQ(gate.running(), 100u);
+  EXPECT_FALSE(gate.try_start(1));
+  gate.finish(60);
+  gate.finish(40);
+  EXPECT_TRUE(gate.try_start(250));  // alone: a chunk larger than the budget still runs
+  EXPECT_FALSE(gate.try_start(1));
+  gate.finish(250);
+  EXPECT_EQ(gate.running(), 0u);
+  EXPECT_EQ(gate.peak(), 250u);
+}
+
+// --memory bounds the process: with 2 threads each task is planned within half the budget, and
+// no two tasks ran at once beyond it (the gate's peak, seen on every pass).
+TEST(ChunkPipeline, MemoryBudgetSharedByTheTasksRunningAtOnce) {
+  const std::filesystem::path dir = temp_dir();
+  Mesh original;
+  const auto chunks = chunked_torus(dir, 50, 600, &original);  // 5,000 triangles
+  const uint64_t budget = 2 * 1500 * detail::kSimplifyBytesPerTriangle;
+  const detail::PipelineReport r = detail::run_pipeline(
+      chunks, dir / "work", {.target_triangles = 500, .threads = 2, .memory_budget = budget, .concurrent_tasks = 2});
+  ASSERT_GT(r.passes.size(), 1u);
+  EXPECT_LE(r.mesh.triangles.size(), 500u);
+  for (size_t p = 0; p < r.passes.size(); ++p) {
+    const auto& pass = r.passes[p];
+    EXPECT_GT(pass.peak_task_bytes, 0u);
+    EXPECT_LE(pass.peak_task_bytes, budget) << "pass " << p;
+    // The plan: what a pass keeps fits the next pass's groups at 1,500 triangles (budget / 2) each.
+    if (p + 1 < r.passes.size()) {
+      EXPECT_LE(pass.triangles_out, 1500u * r.passes[p + 1].groups.size()) << "pass " << p;
+    }
+  }
+  expect_bounds_hold(dir / "work", r, original);
+}
+
+// Cutting each probe's continuum at the pass's threshold gives the very files simplifying again
+// to it gave (bound order: the rerun is a prefix of the probe's run), with the collapses done.
+TEST(ChunkPipeline, ProbeContinuumCutEqualsTheRerun) {
+  const std::filesystem::path dir = temp_dir();
+  const auto chunks = chunked_torus(dir, 50, 600);
+  const detail::PipelineOptions cut{.target_triangles = 500, .threads = 2, .core_triangles = 1500};
+  detail::PipelineOptions rerun = cut;
+  rerun.rerun_probes = true;
+  const detail::PipelineReport a = detail::run_pipeline(chunks, dir / "cut", cut);
+  const detail::PipelineReport b = detail::run_pipeline(chunks, dir / "rerun", rerun);
+  ASSERT_GT(a.passes.size(), 1u);
+  ASSERT_TRUE(std::isfinite(a.passes.front().threshold));
+  uint64_t collapses = 0;
+  for (size_t p = 0; p + 1 < a.passes.size(); ++p)
+    for (const auto& g : a.passes[p].groups) collapses += g.record.collapses;
+  EXPECT_GT(collapses, 1000u);
+  EXPECT_EQ(detail::pipeline_json(a), detail::pipeline_json(b));
+  EXPECT_EQ(a.mesh.positions, b.mesh.positions);
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+  size_t files = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir / "cut")) {
+    if (!e.is_regular_file()) continue;
+    const auto rel = std::filesystem::relative(e.path(), dir / "cut");
+    EXPECT_NE(rel.extension(), ".blpm") << rel << ": a continuum left behind";
+    if (rel.filename().string().rfind("task_", 0) == 0) continue;  // they name their folder
+    EXPECT_EQ(slurp(e.path()), slurp(dir / "rerun" / rel)) << rel;
+    files += rel.extension() == ".bin";
+  }
+  EXPECT_GT(files, 4u);
+}
+
+// The quadric order through the chunks: every task ran it (the task files say so), the target is
+// reached and the bound holds on every pass (every collapse is still fully evaluated).
+TEST(ChunkPipeline, QuadricOrderThroughTheChunks) {
+  const std::filesystem::path dir = temp_dir();
+  Mesh original;
+  const auto chunks = chunked_torus(dir, 50, 600, &original);
+  const detail::PipelineReport r = detail::run_pipeline(
+      chunks, dir / "work", {.target_triangles = 500, .threads = 2, .order = Order::Quadric, .core_triangles = 1500});
+  ASSERT_GT(r.passes.size(), 1u);
+  EXPECT_LE(r.mesh.triangles.size(), 500u);
+  EXPECT_GE(r.mesh.triangles.size(), 496u);
+  size_t tasks = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir / "work"))
+    if (e.path().filename().string().rfind("task_", 0) == 0) {
+      EXPECT_EQ(detail::read_task_file(e.path()).order, Order::Quadric) << e.path();
+      ++tasks;
+    }
+  EXPECT_GT(tasks, 8u);
+  expect_bounds_hold(dir / "work", r, original);
 }
 
 }  // namespace
