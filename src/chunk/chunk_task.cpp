@@ -95,10 +95,10 @@ Chunk in_global_order(Chunk c) {
   return out;
 }
 
-Mesh mesh_of(const Chunk& c) {
+Mesh mesh_of(Chunk&& c) {
   Mesh m;
-  m.positions = c.positions;
-  m.triangles = c.triangles;
+  m.positions = std::move(c.positions);
+  m.triangles = std::move(c.triangles);
   return m;
 }
 
@@ -178,8 +178,8 @@ Chunk join_chunks(const std::vector<Chunk>& parts) {
 ChunkTaskRecord run_chunk_task(const ChunkTask& task) {
   std::vector<Chunk> parts;
   for (const auto& file : task.inputs) parts.push_back(read_chunk_file(file));
-  const Chunk joined = join_chunks(parts);
-  parts.clear();
+  Chunk joined = join_chunks(parts);
+  parts = {};
   GreedyOptions greedy{.user = {.target_triangles = task.target_triangles,
                                 .max_error = task.max_error,
                                 .precision = Precision::Float64,  // chunk files keep float64
@@ -195,7 +195,10 @@ ChunkTaskRecord run_chunk_task(const ChunkTask& task) {
       greedy.locked[it - joined.global_ids.begin()] = 1, ++rec.locked_vertices;
   }
   const bool cut = !task.probe && !task.continuum.empty();
-  SimplifyResult r = cut ? cut_continuum(task, rec.stop) : simplify_greedy(mesh_of(joined), greedy);
+  if (cut) joined.positions = {}, joined.triangles = {};  // the continuum holds its own base
+  // The joined positions and triangles move into the mesh simplified (only the ids are used
+  // after): one copy less of the input in memory (docs/chunks.md, memory model).
+  SimplifyResult r = cut ? cut_continuum(task, rec.stop) : simplify_greedy(mesh_of(std::move(joined)), greedy);
   if (!cut) rec.stop = stop_reason_name(r.stop);
   if (task.probe) {
     rec.curve = curve_of(r.pm, r.steps);

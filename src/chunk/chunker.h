@@ -18,6 +18,12 @@ namespace boundlod::detail {
 // The peak memory growth of one in-core simplification per input triangle, measured on 2 M
 // triangles (docs/design.md, "Morton renumbering": 284 bytes per triangle).
 constexpr uint64_t kSimplifyBytesPerTriangle = 284;
+// What one task of the chunk pipeline (chunk_task.h) holds at its peak per input triangle, the
+// whole process's growth measured (peak RSS): the chunk files read and joined, the simplification,
+// the probe's continuum encoded, or the continuum read back, its level extracted and certified.
+// 547 on the 2 M torus (one thread, largest task 487 k triangles) and 595 on the 10 M torus (two
+// tasks of 756 k at once), so 600; simplify's own 284 is the loop's growth alone.
+constexpr uint64_t kTaskBytesPerTriangle = 600;
 // The chunker's own memory per triangle of the batch it gathers: 12 bytes (the triangles in global
 // ids) plus about 45 for the one chunk being encoded (its local triangles, vertex list and bytes),
 // measured at 10 M triangles (bench/chunk.sh, docs/chunks.md); 64 bounds the two together.

@@ -206,11 +206,10 @@ struct PassContext {
 };
 
 // What one group of the pass may keep at most: what the next merge can hold in core, shared by
-// the `siblings` that join there (the memory budget's cap, kSimplifyBytesPerTriangle each).
+// the `siblings` that join there (the memory budget's share, kTaskBytesPerTriangle each).
 uint64_t core_cap(const PipelineOptions& o) {
   const uint64_t shares = std::max<uint32_t>(o.concurrent_tasks, 1);
-  return std::max<uint64_t>(1,
-                            o.core_triangles ? o.core_triangles : o.memory_budget / kSimplifyBytesPerTriangle / shares);
+  return std::max<uint64_t>(1, o.core_triangles ? o.core_triangles : o.memory_budget / kTaskBytesPerTriangle / shares);
 }
 uint32_t fits_in_core(const PassContext& cx, uint32_t siblings) {
   const uint64_t cap = core_cap(cx.options);
@@ -294,7 +293,7 @@ double pick_threshold(const std::vector<ChunkTaskRecord>& probes, double keep) {
   return it == bounds.end() ? std::numeric_limits<double>::infinity() : *it;
 }
 
-// Per task, the memory its input needs in core (kSimplifyBytesPerTriangle per triangle): what the
+// Per task, the memory its input needs in core (kTaskBytesPerTriangle per triangle): what the
 // local threads' memory gate admits.
 std::vector<uint64_t> task_bytes(const std::vector<ChunkTask>& tasks, const Previous& prev) {
   std::map<std::filesystem::path, uint64_t> triangles;
@@ -304,7 +303,7 @@ std::vector<uint64_t> task_bytes(const std::vector<ChunkTask>& tasks, const Prev
   for (const ChunkTask& t : tasks) {
     uint64_t sum = 0;
     for (const auto& f : t.inputs) sum += triangles.at(f);
-    bytes.push_back(sum * kSimplifyBytesPerTriangle);
+    bytes.push_back(sum * kTaskBytesPerTriangle);
   }
   return bytes;
 }

@@ -37,11 +37,11 @@ struct PipelineOptions {
   bool keep_components = false;  // in the last pass (one chunk); earlier passes always keep them
   int threads = 1;               // tasks run at once, at most (and within memory_budget, below)
   Order order = Order::Bound;    // every task's greedy order (simplify.h)
-  // The most triangles one task may hold in core (0: memory_budget / kSimplifyBytesPerTriangle /
+  // The most triangles one task may hold in core (0: memory_budget / kTaskBytesPerTriangle /
   // concurrent_tasks). A pass before the last reduces only as far as the next merge needs to fit it.
   uint64_t core_triangles = 0;
   // The whole process's budget (bytes): the local threads start a task only while the running
-  // tasks' inputs × kSimplifyBytesPerTriangle stay within it (or none runs: a task larger than
+  // tasks' inputs × kTaskBytesPerTriangle stay within it (or none runs: a task larger than
   // the budget runs alone). The final certification loads the original whole: only when its
   // triangles × 284 bytes fit it.
   uint64_t memory_budget = uint64_t{1} << 30;

@@ -124,7 +124,7 @@ void run_chunked(const ChunkedArgs& args) {
   const int threads = args.threads > 0 ? args.threads : static_cast<int>(std::thread::hardware_concurrency());
   // --memory bounds the process: `threads` tasks run at once, so each chunk (and each task of
   // the plan) gets its share; the pipeline's gate keeps the running tasks within the whole.
-  const uint64_t share = args.memory / detail::kSimplifyBytesPerTriangle / static_cast<uint64_t>(std::max(threads, 1));
+  const uint64_t share = args.memory / detail::kTaskBytesPerTriangle / static_cast<uint64_t>(std::max(threads, 1));
   const detail::ChunkReport chunks = detail::chunk_mesh_file(
       args.input, scratch.path / "chunks",
       {.memory_budget = args.memory,

@@ -294,7 +294,7 @@ TEST(ChunkPipeline, MemoryBudgetSharedByTheTasksRunningAtOnce) {
   const std::filesystem::path dir = temp_dir();
   Mesh original;
   const auto chunks = chunked_torus(dir, 50, 600, &original);  // 5,000 triangles
-  const uint64_t budget = 2 * 1500 * detail::kSimplifyBytesPerTriangle;
+  const uint64_t budget = 2 * 1500 * detail::kTaskBytesPerTriangle;
   const detail::PipelineReport r = detail::run_pipeline(
       chunks, dir / "work", {.target_triangles = 500, .threads = 2, .memory_budget = budget, .concurrent_tasks = 2});
   ASSERT_GT(r.passes.size(), 1u);
