@@ -9,6 +9,9 @@
 #include <condition_variable>
 #include <exception>
 #include <map>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -133,6 +136,11 @@ uint64_t run_tasks(const std::vector<ChunkTask>& tasks, const std::vector<uint64
       } catch (...) {
         errors[i] = std::current_exception();
       }
+#ifdef __GLIBC__
+      // The task's memory back to the system: glibc keeps freed pages in each thread's arena, so
+      // two threads' high-water marks would add up in RSS beyond what the gate admits at once.
+      malloc_trim(0);
+#endif
       {
         const std::lock_guard lock(mutex);
         gate.finish(bytes[i]);
@@ -274,23 +282,41 @@ uint64_t triangles_at(const std::vector<std::pair<uint64_t, double>>& curve, dou
 }
 
 // A triangle target before the last pass: one error threshold for every group, the smallest at
-// which their probes' triangles sum to at most `keep`, so the pass removes collapses in one
-// bound order across its groups, as in core, instead of the same fraction of each (which
-// measured 2.9× the in-core distance on the bunny at 1 %: a detailed group was forced as far as
-// a flat one). +inf when even the probes' ends keep more.
-double pick_threshold(const std::vector<ChunkTaskRecord>& probes, double keep) {
+// which their probes' triangles sum to at most `keep` and every group of the next pass (the
+// groups with one `parent`) holds at most `alone` (one task's share: the groups are uneven at the
+// grid's edges, and a task over its share would have the memory gate run it alone, or beyond the
+// budget when over the whole). So the pass removes collapses in one bound order across its groups, as in
+// core, instead of the same fraction of each (which measured 2.9× the in-core distance on the
+// bunny at 1 %: a detailed group was forced as far as a flat one). +inf when even the probes'
+// ends keep more.
+double pick_threshold(const std::vector<ChunkTaskRecord>& probes, const std::vector<uint32_t>& parent, double keep,
+                      double alone) {
   std::vector<double> bounds;
   for (const auto& p : probes)
     for (const auto& point : p.curve) bounds.push_back(point.second);
   std::sort(bounds.begin(), bounds.end());
   bounds.erase(std::unique(bounds.begin(), bounds.end()), bounds.end());
-  auto kept = [&](double e) {
-    uint64_t sum = 0;
-    for (const auto& p : probes) sum += triangles_at(p.curve, e);
-    return static_cast<double>(sum);
+  std::vector<double> per_parent;
+  auto too_many = [&](double e) {
+    double sum = 0;
+    per_parent.assign(probes.size(), 0.0);
+    for (size_t g = 0; g < probes.size(); ++g) {
+      const auto t = static_cast<double>(triangles_at(probes[g].curve, e));
+      sum += t, per_parent[parent[g]] += t;
+    }
+    return sum > keep || *std::max_element(per_parent.begin(), per_parent.end()) > alone;
   };
-  const auto it = std::partition_point(bounds.begin(), bounds.end(), [&](double e) { return kept(e) > keep; });
+  const auto it = std::partition_point(bounds.begin(), bounds.end(), too_many);
   return it == bounds.end() ? std::numeric_limits<double>::infinity() : *it;
+}
+
+// Per group: its group in the next pass (cell >> 1), numbered in order of first appearance.
+std::vector<uint32_t> parents_of(const std::vector<Group>& groups) {
+  std::map<Cell, uint32_t> index;
+  std::vector<uint32_t> out;
+  for (const Group& g : groups)
+    out.push_back(index.emplace(Cell{g.cell[0] >> 1, g.cell[1] >> 1, g.cell[2] >> 1}, index.size()).first->second);
+  return out;
 }
 
 // Per task, the memory its input needs in core (kTaskBytesPerTriangle per triangle): what the
@@ -329,7 +355,10 @@ PassReport run_pass(const PassContext& cx, uint32_t k, Previous& prev) {
     } else {
       const std::vector<ChunkTask> probe_tasks = plan_tasks(cx, k, groups, prev, true);
       probes = run_pass_tasks(probe_tasks, bytes, cx.options, pass.peak_task_bytes);
-      pass.threshold = pick_threshold(probes, keep);
+      // Each group of the next pass within one task's share too (not only their sum): the plan
+      // then keeps any `concurrent_tasks` tasks within the budget together.
+      const double alone = static_cast<double>(core_cap(cx.options));
+      pass.threshold = pick_threshold(probes, parents_of(groups), keep, std::max(alone, keep / next_groups));
       for (size_t g = 0; g < tasks.size(); ++g) tasks[g].continuum = probe_tasks[g].continuum;  // cut, not rerun
     }
     for (ChunkTask& t : tasks) {

@@ -307,6 +307,10 @@ TEST(ChunkPipeline, MemoryBudgetSharedByTheTasksRunningAtOnce) {
     if (p + 1 < r.passes.size()) {
       EXPECT_LE(pass.triangles_out, 1500u * r.passes[p + 1].groups.size()) << "pass " << p;
     }
+    // Every task after the first pass holds at most its share, so two at once fit the budget.
+    if (p > 0) {
+      for (const auto& g : pass.groups) EXPECT_LE(g.record.input_triangles, 1500u) << "pass " << p;
+    }
   }
   expect_bounds_hold(dir / "work", r, original);
 }
