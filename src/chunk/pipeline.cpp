@@ -368,7 +368,7 @@ PassReport run_pass(const PassContext& cx, uint32_t k, Previous& prev) {
     }
   }
   const std::vector<ChunkTaskRecord> records = run_pass_tasks(tasks, bytes, cx.options, pass.peak_task_bytes);
-  for (const ChunkTask& t : tasks) {  // the probes' continua are cut: a 100 M input's would fill a disk
+  for (const ChunkTask& t : tasks) {  // the probes' continua, cut: 52 bytes per input triangle on disk
     std::error_code ec;
     if (!t.continuum.empty()) std::filesystem::remove(t.continuum, ec);
   }
