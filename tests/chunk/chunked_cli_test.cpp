@@ -9,16 +9,10 @@
 #include "boundlod/measure.h"
 #include "chunk_test_util.h"
 #include "support/cli_run.h"
+#include "support/file_bytes.h"
 
 namespace boundlod::test {
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // --memory is the whole process's, shared by the --threads tasks run at once: 400 kB on one thread
 // and 800 kB on two plan the same tasks (the same share each), so the files are the same.
@@ -48,7 +42,7 @@ TEST(ChunkedCli, ForcedChunksBoundHoldsAndOutputIsTheSameForTheSameShare) {
     const HausdorffResult h = measure_hausdorff(m, lod, {.sampling = {.samples = 200'000}});
     EXPECT_LE(h.hausdorff - 1e-12 * h.bbox_diagonal, j["bound"].get<double>());
     EXPECT_LE(j["bound"].get<double>(), j["composed_bound"].get<double>() + j["rounding"].get<double>() * 2);
-    out[threads - 1] = slurp(output);
+    out[threads - 1] = test::file_bytes(output);
   }
   EXPECT_EQ(out[0], out[1]);
   // Nothing but the inputs, the outputs and the captured text is left: the scratch folder is gone.

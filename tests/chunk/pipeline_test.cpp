@@ -19,16 +19,10 @@
 #include "chunk/pipeline.h"
 #include "chunk_test_util.h"
 #include "geom/round_up.h"
+#include "support/file_bytes.h"
 
 namespace boundlod::test {
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 Mesh mesh_of(const detail::Chunk& c) {
   Mesh m;
@@ -208,7 +202,7 @@ TEST(ChunkPipeline, SameFilesWhateverTheThreadCount) {
     if (!e.is_regular_file()) continue;
     const auto rel = std::filesystem::relative(e.path(), dir / "one");
     if (rel.extension() == ".bin") {
-      EXPECT_EQ(slurp(e.path()), slurp(dir / "two" / rel)) << rel;
+      EXPECT_EQ(test::file_bytes(e.path()), test::file_bytes(dir / "two" / rel)) << rel;
       ++files;
     }
   }
@@ -250,7 +244,7 @@ TEST(ChunkPipeline, TaskFilesRunByAnotherSchedulerGiveTheSameFiles) {
     if (!e.is_regular_file()) continue;
     const auto rel = std::filesystem::relative(e.path(), dir / "threads");
     if (rel.filename().string().rfind("task_", 0) == 0) continue;  // they name their folder
-    EXPECT_EQ(slurp(e.path()), slurp(dir / "other" / rel)) << rel;
+    EXPECT_EQ(test::file_bytes(e.path()), test::file_bytes(dir / "other" / rel)) << rel;
     files += rel.extension() == ".bin";
   }
   EXPECT_GT(files, 4u);
@@ -340,7 +334,7 @@ TEST(ChunkPipeline, ProbeContinuumCutEqualsTheRerun) {
     const auto rel = std::filesystem::relative(e.path(), dir / "cut");
     EXPECT_NE(rel.extension(), ".blpm") << rel << ": a continuum left behind";
     if (rel.filename().string().rfind("task_", 0) == 0) continue;  // they name their folder
-    EXPECT_EQ(slurp(e.path()), slurp(dir / "rerun" / rel)) << rel;
+    EXPECT_EQ(test::file_bytes(e.path()), test::file_bytes(dir / "rerun" / rel)) << rel;
     files += rel.extension() == ".bin";
   }
   EXPECT_GT(files, 4u);
