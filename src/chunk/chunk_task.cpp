@@ -95,7 +95,8 @@ Chunk in_global_order(Chunk c) {
   return out;
 }
 
-Mesh mesh_of(Chunk&& c) {
+// The chunk's positions and triangles moved into a mesh; its global ids stay.
+Mesh mesh_taking_geometry(Chunk& c) {
   Mesh m;
   m.positions = std::move(c.positions);
   m.triangles = std::move(c.triangles);
@@ -198,7 +199,7 @@ ChunkTaskRecord run_chunk_task(const ChunkTask& task) {
   if (cut) joined.positions = {}, joined.triangles = {};  // the continuum holds its own base
   // The joined positions and triangles move into the mesh simplified (only the ids are used
   // after): one copy less of the input in memory (docs/chunks.md, memory model).
-  SimplifyResult r = cut ? cut_continuum(task, rec.stop) : simplify_greedy(mesh_of(std::move(joined)), greedy);
+  SimplifyResult r = cut ? cut_continuum(task, rec.stop) : simplify_greedy(mesh_taking_geometry(joined), greedy);
   if (!cut) rec.stop = stop_reason_name(r.stop);
   if (task.probe) {
     rec.curve = curve_of(r.pm, r.steps);

@@ -314,6 +314,7 @@ double pick_threshold(const std::vector<ChunkTaskRecord>& probes, const std::vec
 std::vector<uint32_t> parents_of(const std::vector<Group>& groups) {
   std::map<Cell, uint32_t> index;
   std::vector<uint32_t> out;
+  out.reserve(groups.size());
   for (const Group& g : groups)
     out.push_back(index.emplace(Cell{g.cell[0] >> 1, g.cell[1] >> 1, g.cell[2] >> 1}, index.size()).first->second);
   return out;
