@@ -146,12 +146,7 @@ SimplifyResult cut_continuum(const ChunkTask& task, std::string& stop) {
                                      .certify = false,
                                      .certify_target = nullptr});
   stop = level.steps < r.pm.collapses.size() ? stop_reason_name(StopReason::ErrorLimit) : f.parts[0].name;
-  r.steps = level.steps;
-  r.triangles = level.triangles;
-  r.mapping_bound = level.mapping_bound;
-  r.certified_bound = level.certified_bound;
-  r.bound = level.bound;
-  r.mesh = std::move(level.mesh);
+  take_level(r, std::move(level));
   return r;
 }
 

@@ -35,5 +35,7 @@ SimplifyResult run_greedy(const Mesh& input, const GreedyOptions& options);
 // simplify() with these greedy options (research settings, locked vertices): the loop, then the
 // LOD picked and bounded as stored (src/simplify/stored_level.cpp).
 SimplifyResult simplify_greedy(const Mesh& mesh, GreedyOptions greedy);
+// The LOD fields of r (steps, triangles, bounds, mesh, components removed) from a level of r.pm.
+void take_level(SimplifyResult& r, Level level);
 
 }  // namespace boundlod::detail

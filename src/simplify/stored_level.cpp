@@ -176,6 +176,11 @@ SimplifyResult simplify_greedy(const Mesh& mesh, GreedyOptions greedy) {
                                     .certify_target = target ? &*target : nullptr},
                                    start);
   if (level.steps < r.pm.collapses.size()) r.stop = StopReason::ErrorLimit;
+  take_level(r, std::move(level));
+  return r;
+}
+
+void take_level(SimplifyResult& r, Level level) {
   r.steps = level.steps;
   r.components_removed = components_removed(r.pm, level.steps);
   r.triangles = level.triangles;
@@ -184,7 +189,6 @@ SimplifyResult simplify_greedy(const Mesh& mesh, GreedyOptions greedy) {
   r.bound = level.bound;
   r.texture_bound = level.texture_bound;
   r.mesh = std::move(level.mesh);
-  return r;
 }
 
 }  // namespace boundlod::detail

@@ -18,6 +18,7 @@
 #include "certify/round.h"
 #include "geom/test_rng.h"
 #include "measure/closest_point.h"
+#include "support/grid.h"
 
 namespace boundlod {
 namespace {
@@ -207,12 +208,7 @@ Mesh flat_grid(int n, double z) {
   Mesh m;
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) m.positions.push_back({double(i) / n, double(j) / n, z});
-  auto id = [n](int i, int j) { return static_cast<uint32_t>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
+  test::add_grid_triangles(m, n);
   return m;
 }
 

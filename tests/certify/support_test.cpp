@@ -18,6 +18,7 @@
 #include "certify/point_triangle.h"
 #include "certify/triangle_tree.h"
 #include "geom/test_rng.h"
+#include "support/grid.h"
 
 namespace boundlod {
 namespace {
@@ -41,12 +42,7 @@ Mesh wavy_sheet(int n, double lift, double wave, Rng& rng) {
       const double x = double(i) / n, y = double(j) / n;
       m.positions.push_back({x, y, lift + wave * (std::sin(fx * x + px) + std::cos(fy * y + py))});
     }
-  auto id = [n](int i, int j) { return static_cast<uint32_t>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
+  test::add_grid_triangles(m, n);
   return m;
 }
 

@@ -8,6 +8,7 @@
 
 #include "boundlod/generate.h"
 #include "boundlod/measure.h"
+#include "support/grid.h"
 
 namespace boundlod {
 namespace {
@@ -16,12 +17,7 @@ Mesh flat_grid(int n, double z, double size = 1, double x0 = 0, double y0 = 0) {
   Mesh m;
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) m.positions.push_back({x0 + size * i / n, y0 + size * j / n, z});
-  auto id = [n](int i, int j) { return static_cast<uint32_t>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
+  test::add_grid_triangles(m, n);
   return m;
 }
 
