@@ -4,7 +4,8 @@
 # 10 % and 1 %: triangles, guaranteed bound, the referee's measured Hausdorff distance (`measure`),
 # its ratio chunked / in-core, wall time and peak RSS (/usr/bin/time -v). The chunked runs force
 # small chunks (--chunk-triangles, 1/16 of the input) and a small budget (--memory: 4 × the target
-# × 284 bytes, so the passes before the last must simplify with locked borders, and the original is
+# × 600 bytes (kTaskBytesPerTriangle) × 2 threads, so each task holds 4 × the target: the passes
+# before the last must simplify with locked borders, and the original is
 # too large to certify the result in core: the bound is the composed one). Not a test.
 # Usage: bench/chunk_pipeline.sh [TORUS]
 set -eu
@@ -22,7 +23,7 @@ trap 'rm -rf "$DIR"' EXIT
 run() {
   name=$1 input=$2 triangles=$3 ratio=$4
   chunk=$((triangles / 16))
-  memory=$(python3 -c "print(int($triangles * $ratio * 4 * 284))")
+  memory=$(python3 -c "print(int($triangles * $ratio * 4 * 600 * 2))")
   for mode in in-core chunked; do
     extra=""
     [ "$mode" = chunked ] && extra="--chunk-triangles $chunk --memory $memory"
